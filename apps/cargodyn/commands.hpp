@@ -1,0 +1,22 @@
+// The subcommands of the cargodyn program; one file per subcommand.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace cargodyn::app {
+
+struct CommonOptions {
+    bool quiet = false;
+    int threads = 0;  ///< overrides [run] threads when > 0
+};
+
+int check(const std::filesystem::path& scenario, const CommonOptions& options);
+int settle(const std::filesystem::path& scenario, const std::filesystem::path& out,
+           const CommonOptions& options);
+int run(const std::filesystem::path& scenario, const std::filesystem::path& out,
+        const CommonOptions& options);
+int report(const std::vector<std::filesystem::path>& run_dirs, const CommonOptions& options);
+
+}  // namespace cargodyn::app

@@ -1,0 +1,107 @@
+// The scenario as plain structs: what scenario::load_scenario fills from a TOML file.
+// Tables follow shared/design/architecture.md: [run] [tank] [cargo] [cargo.granular] [settling]
+// [motion] [output]. All values SI; the TOML layer converts anything else.
+#pragma once
+
+#include <cstdint>
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cargodyn::scenario {
+
+struct RunConfig {
+    std::string name = "run";
+    double duration = 1.0;      ///< simulated time of the manoeuvre after settling [s]
+    std::uint64_t seed = 1;     ///< seed of the lattice jitter
+    int threads = 0;            ///< OpenMP threads; 0 = all cores
+};
+
+enum class TankShape { box, cylinder, stl };
+
+struct TankConfig {
+    TankShape shape = TankShape::box;
+    double length = 1.0;            ///< along the tank x axis (driving direction) [m]
+    double width = 1.0;             ///< y [m] (box)
+    double height = 1.0;            ///< z [m] (box)
+    double radius = 0.5;            ///< cylinder radius [m]
+    int compartments = 1;           ///< separated by transverse baffles
+    double baffle_thickness = 0.02; ///< [m]
+    int segments = 48;              ///< facets around a cylinder
+    std::filesystem::path mesh;     ///< STL file (shape = stl)
+    /// Reference point (centre of gravity of the tank) in mesh coordinates [m]; builders centre
+    /// the tank on the origin, STL defaults to the centroid of the enclosed volume.
+    std::optional<std::array<double, 3>> reference_point;
+};
+
+enum class ContactLawKind { linear_spring_dashpot, hertz_mindlin };
+
+struct GranularConfig {
+    double radius = 0.005;            ///< sphere radius [m]
+    double density = 2500.0;          ///< solid density [kg/m^3]
+    ContactLawKind law = ContactLawKind::hertz_mindlin;
+    double restitution = 0.5;         ///< normal coefficient of restitution [-]
+    double friction = 0.5;            ///< Coulomb coefficient particle-particle [-]
+    double wall_friction = 0.5;       ///< Coulomb coefficient particle-wall [-]
+    double rolling_friction = 0.0;    ///< rolling resistance coefficient [-]
+    double young_modulus = 5e6;       ///< Hertz-Mindlin [Pa]
+    double poisson_ratio = 0.3;       ///< Hertz-Mindlin [-]
+    double normal_stiffness = 1e5;    ///< linear spring-dashpot [N/m]
+    double tangential_stiffness_ratio = 2.0 / 7.0;  ///< k_t / k_n (linear law) [-]
+    std::optional<double> time_step;  ///< [s]; derived from stiffness and mass when absent
+    double time_step_safety = 0.1;    ///< fraction of the contact duration used as dt [-]
+    double skin = 0.0;                ///< Verlet skin [m]; 0 = 0.4 radius
+};
+
+enum class CargoModelKind { granular, liquid, rigid };
+
+struct CargoConfig {
+    CargoModelKind model = CargoModelKind::granular;
+    std::optional<double> fill_fraction;  ///< of each compartment's height [-]
+    std::optional<double> mass;           ///< total cargo mass [kg] (alternative to fill_fraction)
+    double jitter = 0.02;                 ///< lattice jitter as a fraction of the radius [-]
+    std::optional<std::filesystem::path> checkpoint;  ///< start from this settled state
+    GranularConfig granular;
+};
+
+struct SettlingConfig {
+    double damping_boost = 20.0;       ///< global velocity damping rate while settling [1/s]
+    double energy_rate_threshold = 1e-3;  ///< stop when |dE_kin/dt| / (m g L) below this [1/s]
+    double max_time = 5.0;             ///< [s]
+    double min_time = 0.2;             ///< [s]
+};
+
+enum class MotionKind { rest, constant_acceleration, sine, roll_sine, table };
+
+struct MotionConfig {
+    MotionKind kind = MotionKind::rest;
+    std::array<double, 3> acceleration{0, 0, 0};  ///< constant_acceleration, world [m/s^2]
+    double ramp_time = 0.0;            ///< constant_acceleration reaches its value over this [s]
+    std::array<double, 3> initial_velocity{0, 0, 0};  ///< [m/s]
+    std::array<double, 3> amplitude{0, 0, 0};  ///< sine: displacement amplitude, world [m]
+    double frequency = 1.0;            ///< sine, roll_sine [Hz]
+    double roll_amplitude = 0.0;       ///< roll_sine [rad] (TOML: roll_amplitude_deg)
+    std::array<double, 3> roll_axis_point{0, 0, 0};  ///< roll axis passes here, tank frame [m]
+    std::filesystem::path table;       ///< CSV: t,x,y,z,roll,pitch,yaw
+};
+
+struct OutputConfig {
+    double frames_per_second = 20.0;   ///< VTK particle frames; 0 = none
+    double samples_per_second = 1000.0;  ///< timeseries.csv rows
+    bool figures = true;               ///< PNG figures at the end of the run
+    int csv_precision = 10;            ///< significant digits
+};
+
+struct Scenario {
+    std::filesystem::path file;   ///< the scenario file itself
+    RunConfig run;
+    TankConfig tank;
+    CargoConfig cargo;
+    SettlingConfig settling;
+    std::optional<MotionConfig> motion;
+    OutputConfig output;
+};
+
+}  // namespace cargodyn::scenario

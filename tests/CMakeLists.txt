@@ -1,0 +1,28 @@
+include(GoogleTest)
+
+# One GoogleTest executable per test folder, linked only to the libraries it tests (so a folder
+# builds while other subsystems are being edited); each test case becomes a CTest test.
+function(cargodyn_test_folder folder label)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  string(REPLACE "/" "_" target "test_${folder}")
+  add_executable(${target} ${sources})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    CARGODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CARGODYN_BINARY="$<TARGET_FILE:cargodyn>")
+  gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+cargodyn_test_folder(unit/core unit cargodyn_core)
+cargodyn_test_folder(unit/particles unit cargodyn_particles)
+cargodyn_test_folder(unit/geometry unit cargodyn_geometry)
+cargodyn_test_folder(unit/dem unit cargodyn_dem)
+cargodyn_test_folder(unit/cargo unit cargodyn_cargo)
+cargodyn_test_folder(unit/io unit cargodyn_io)
+cargodyn_test_folder(unit/scenario unit cargodyn_scenario)
+cargodyn_test_folder(validation/dem validation cargodyn_cargo)
+cargodyn_test_folder(integration integration cargodyn_scenario cargodyn_io)
