@@ -66,3 +66,6 @@ target_compile_definitions(cargodyn PRIVATE
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+# The vehicle side (MuJoCo truck, tyres, driver, manoeuvres): its libraries and tests.
+include(${PROJECT_SOURCE_DIR}/cmake/vehicle.cmake OPTIONAL)
