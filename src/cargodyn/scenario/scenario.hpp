@@ -100,8 +100,14 @@ struct Scenario {
     TankConfig tank;
     CargoConfig cargo;
     SettlingConfig settling;
-    std::optional<MotionConfig> motion;
+    std::optional<MotionConfig> motion;  ///< absent in a coupled run (has_vehicle)
     OutputConfig output;
+    /// True when the file has a [vehicle] table: a coupled run, whose vehicle-side tables are
+    /// read by the vehicle code, not by load_scenario.
+    bool has_vehicle = false;
+    /// Top-level tables present in the file and left unread for the vehicle and co-simulation
+    /// code, in file order ("vehicle", "manoeuvre", "driver", "coupling").
+    std::vector<std::string> vehicle_tables;
 };
 
 }  // namespace cargodyn::scenario

@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -59,6 +60,45 @@ void TableReader::fail_table(const std::string& message) const {
                                     table_->source().begin.line, name_, message));
 }
 
+namespace {
+
+/// Levenshtein distance, for "did you mean" hints on misspelt keys.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+/// Two keys are alike when at most two letters differ (one for very short keys).
+bool alike(const std::string& a, const std::string& b) {
+    const std::size_t limit = std::min(a.size(), b.size()) <= 3 ? 1 : 2;
+    return edit_distance(a, b) <= limit;
+}
+
+}  // namespace
+
+void TableReader::fail_missing(const std::string& key, const std::string& expected) const {
+    // a key that was never read and is spelt like the missing one is most likely a typo of it
+    for (const auto& [k, v] : *table_) {
+        const std::string present(k.str());
+        if (used_.count(present) || !alike(present, key)) continue;
+        throw ScenarioError(fmt::format("{}:{}: unknown key '{}' in [{}] (did you mean '{}'?)",
+                                        file_.string(), v.source().begin.line,
+                                        qualified(present),
+                                        name_.empty() ? "top level" : name_, key));
+    }
+    fail(key, expected, "nothing (the key is required)");
+}
+
 std::string describe_node(const toml::node& n) {
     std::ostringstream s;
     switch (n.type()) {
@@ -85,7 +125,7 @@ std::optional<double> TableReader::optional_number(const std::string& key, Range
 }
 
 double TableReader::number(const std::string& key, Range range) {
-    if (!has(key)) fail(key, range.describe(), "nothing (the key is required)");
+    if (!has(key)) fail_missing(key, range.describe());
     return *optional_number(key, range);
 }
 
@@ -96,7 +136,7 @@ double TableReader::number(const std::string& key, double fallback, Range range)
 long long TableReader::integer(const std::string& key, long long min, long long max) {
     const std::string expected = fmt::format("an integer in [{}, {}]", min, max);
     const toml::node* n = node(key);
-    if (!n) fail(key, expected, "nothing (the key is required)");
+    if (!n) fail_missing(key, expected);
     if (!n->is_integer()) fail(key, expected, describe_node(*n));
     const long long v = *n->value<long long>();
     if (v < min || v > max) fail(key, expected, fmt::format("{}", v));
@@ -121,7 +161,7 @@ bool TableReader::boolean(const std::string& key, bool fallback) {
 
 std::string TableReader::string(const std::string& key) {
     const toml::node* n = node(key);
-    if (!n) fail(key, "a string", "nothing (the key is required)");
+    if (!n) fail_missing(key, "a string");
     if (!n->is_string()) fail(key, "a string", describe_node(*n));
     return *n->value<std::string>();
 }
@@ -143,7 +183,7 @@ static std::string one_of(const std::vector<std::string>& allowed) {
 
 std::string TableReader::keyword(const std::string& key, const std::vector<std::string>& allowed) {
     const toml::node* n = node(key);
-    if (!n) fail(key, one_of(allowed), "nothing (the key is required)");
+    if (!n) fail_missing(key, one_of(allowed));
     if (!n->is_string()) fail(key, one_of(allowed), describe_node(*n));
     const std::string v = *n->value<std::string>();
     for (const auto& a : allowed)
@@ -171,7 +211,7 @@ std::optional<std::filesystem::path> TableReader::optional_path(const std::strin
 }
 
 std::filesystem::path TableReader::path(const std::string& key) {
-    if (!has(key)) fail(key, "a file path", "nothing (the key is required)");
+    if (!has(key)) fail_missing(key, "a file path");
     return *optional_path(key);
 }
 
@@ -203,12 +243,13 @@ std::optional<TableReader> TableReader::table(const std::string& key) {
 void TableReader::finish() const {
     for (const auto& [k, v] : *table_) {
         const std::string key(k.str());
-        if (!used_.count(key)) {
-            throw ScenarioError(fmt::format("{}:{}: unknown key '{}' in [{}] (misspelt, or not "
-                                            "valid here)",
-                                            file_.string(), v.source().begin.line, qualified(key),
-                                            name_.empty() ? "top level" : name_));
-        }
+        if (used_.count(key)) continue;
+        std::string hint = "misspelt, or not valid here";
+        for (const auto& known : used_)
+            if (alike(key, known)) hint = fmt::format("did you mean '{}'?", known);
+        throw ScenarioError(fmt::format("{}:{}: unknown key '{}' in [{}] ({})", file_.string(),
+                                        v.source().begin.line, qualified(key),
+                                        name_.empty() ? "top level" : name_, hint));
     }
 }
 

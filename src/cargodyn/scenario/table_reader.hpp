@@ -3,7 +3,7 @@
 // value and the value found (house-style B.8).
 #pragma once
 
-#include <toml++/toml.hpp>
+#include <toml++/toml.h>
 
 #include <array>
 #include <filesystem>
@@ -73,6 +73,8 @@ public:
 
 private:
     const toml::node* node(const std::string& key);
+    /// Throw for a required `key` that is absent; an unread key spelt like it is named instead.
+    [[noreturn]] void fail_missing(const std::string& key, const std::string& expected) const;
     std::string where(const std::string& key) const;
     std::string qualified(const std::string& key) const;
 

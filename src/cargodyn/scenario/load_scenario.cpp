@@ -1,0 +1,355 @@
+// Scenario loader: one function per top-level table, each reading every key it allows through
+// TableReader and calling finish() so that unknown or misspelt keys are reported with their line.
+// Rules between keys (fill fraction or mass, keys of the chosen kind) are checked here too.
+
+#include "cargodyn/scenario/load_scenario.hpp"
+
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/scenario/table_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <numbers>
+
+namespace cargodyn::scenario {
+namespace {
+
+/// Keys that belong to one value of a selector key ("shape", "kind", "law").
+struct KindKeys {
+    std::string kind;
+    std::vector<std::string> keys;
+};
+
+bool contains(const std::vector<std::string>& list, const std::string& item) {
+    return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+std::string joined(const std::vector<std::string>& items, const char* before = "",
+                   const char* after = "") {
+    std::string s;
+    for (std::size_t i = 0; i < items.size(); ++i)
+        s += fmt::format("{}{}{}{}", i ? ", " : "", before, items[i], after);
+    return s;
+}
+
+std::vector<std::string> kinds_of(const std::vector<KindKeys>& kinds) {
+    std::vector<std::string> names;
+    for (const auto& k : kinds) names.push_back(k.kind);
+    return names;
+}
+
+/// Reject a key that belongs to another value of the selector than the chosen one, naming the
+/// keys that are valid for the chosen value (a key for "sine" in a "rest" motion, say).
+void check_kind_keys(const TableReader& reader, const std::string& selector,
+                     const std::string& chosen, const std::vector<KindKeys>& kinds,
+                     const std::vector<std::string>& common) {
+    std::vector<std::string> valid = common;
+    for (const auto& k : kinds)
+        if (k.kind == chosen) valid.insert(valid.end(), k.keys.begin(), k.keys.end());
+
+    for (const auto& k : kinds) {
+        if (k.kind == chosen) continue;
+        for (const auto& key : k.keys) {
+            if (contains(valid, key) || !reader.has(key)) continue;
+            reader.fail(key,
+                        fmt::format("a key valid for {} = \"{}\" ({})", selector, chosen,
+                                    joined(valid)),
+                        fmt::format("'{}', which belongs to {} = \"{}\"", key, selector, k.kind));
+        }
+    }
+}
+
+/// An array of three numbers that must be present.
+std::array<double, 3> required_vector3(TableReader& reader, const std::string& key, Range range) {
+    if (!reader.has(key))
+        reader.fail(key, "an array of three numbers, each " + range.describe(),
+                    "nothing (the key is required)");
+    return reader.vector3(key, {0, 0, 0}, range);
+}
+
+/// A path to a file that must exist; the message gives the path as resolved.
+std::filesystem::path existing_file(TableReader& reader, const std::string& key,
+                                    const char* what) {
+    const std::filesystem::path p = reader.path(key);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(p, ec))
+        reader.fail(key, fmt::format("an existing {} (relative paths start at the scenario's folder)", what),
+                    fmt::format("\"{}\" (file not found)", p.string()));
+    return p;
+}
+
+/// The sub-table `key` of `parent`, which must be present; `hint` says what it holds.
+TableReader required_table(TableReader& parent, const std::string& key, const char* hint) {
+    std::optional<TableReader> t = parent.table(key);
+    if (t) return *t;
+    const std::string name = parent.name().empty() ? key : parent.name() + "." + key;
+    throw ScenarioError(fmt::format("{}: missing table [{}] ({})", parent.file().string(), name,
+                                    hint));
+}
+
+/// The smallest inner dimension a particle must fit in [m]; 0 for an STL tank (unknown here).
+double smallest_tank_dimension(const TankConfig& tank) {
+    const double compartment = tank.length / tank.compartments;
+    switch (tank.shape) {
+        case TankShape::box: return std::min({compartment, tank.width, tank.height});
+        case TankShape::cylinder: return std::min(compartment, 2.0 * tank.radius);
+        case TankShape::stl: return 0.0;
+    }
+    return 0.0;
+}
+
+RunConfig read_run(TableReader r, const std::filesystem::path& file) {
+    RunConfig run;
+    run.name = r.string("name", file.stem().string());
+    const bool name_ok = !run.name.empty() && std::all_of(run.name.begin(), run.name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    });
+    if (!name_ok)
+        r.fail("name", "a non-empty name of letters, digits, '_', '-' and '.'",
+               fmt::format("\"{}\"", run.name));
+    run.duration = r.number("duration", Range::positive("s"));
+    run.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, 9'007'199'254'740'992LL));
+    run.threads = static_cast<int>(r.integer("threads", 0, 0, 4096));
+    r.finish();
+    return run;
+}
+
+TankConfig read_tank(TableReader r) {
+    static const std::vector<KindKeys> shapes = {
+        {"box", {"length", "width", "height", "compartments", "baffle_thickness"}},
+        {"cylinder", {"radius", "length", "segments", "compartments", "baffle_thickness"}},
+        {"stl", {"mesh"}},
+    };
+    TankConfig tank;
+    const std::string shape = r.keyword("shape", kinds_of(shapes));
+    check_kind_keys(r, "shape", shape, shapes, {"shape", "reference_point"});
+
+    // dimensions of the chosen shape
+    if (shape == "box") {
+        tank.shape = TankShape::box;
+        tank.length = r.number("length", Range::positive("m"));
+        tank.width = r.number("width", Range::positive("m"));
+        tank.height = r.number("height", Range::positive("m"));
+    } else if (shape == "cylinder") {
+        tank.shape = TankShape::cylinder;
+        tank.radius = r.number("radius", Range::positive("m"));
+        tank.length = r.number("length", Range::positive("m"));
+        tank.segments = static_cast<int>(r.integer("segments", tank.segments, 8, 1024));
+    } else {
+        tank.shape = TankShape::stl;
+        tank.mesh = existing_file(r, "mesh", "STL file");
+    }
+
+    // transverse baffles split the length into equal compartments
+    if (shape != "stl") {
+        tank.compartments = static_cast<int>(r.integer("compartments", 1, 1, 16));
+        tank.baffle_thickness =
+            r.number("baffle_thickness", tank.baffle_thickness, Range::positive("m"));
+        const double compartment_length = tank.length / tank.compartments;
+        if (tank.compartments > 1 && !(tank.baffle_thickness < compartment_length))
+            r.fail("baffle_thickness",
+                   fmt::format("less than the compartment length {} m (length {} m / {} "
+                               "compartments)",
+                               compartment_length, tank.length, tank.compartments),
+                   fmt::format("{} m", tank.baffle_thickness));
+    }
+
+    if (r.has("reference_point"))
+        tank.reference_point = r.vector3("reference_point", {0, 0, 0}, Range::any("m"));
+    r.finish();
+    return tank;
+}
+
+/// `smallest_dimension` of the tank [m] bounds the particle diameter (0: not checked).
+GranularConfig read_granular(TableReader r, double smallest_dimension) {
+    static const std::vector<KindKeys> laws = {
+        {"linear_spring_dashpot", {"normal_stiffness", "tangential_stiffness_ratio"}},
+        {"hertz_mindlin", {"young_modulus", "poisson_ratio"}},
+    };
+    GranularConfig g;
+    const std::string law = r.keyword("law", kinds_of(laws));
+    check_kind_keys(r, "law", law, laws,
+                    {"law", "radius", "density", "restitution", "friction", "wall_friction",
+                     "rolling_friction", "time_step", "time_step_safety", "skin"});
+
+    // particles and the parameters every law shares
+    g.radius = r.number("radius", Range::positive("m"));
+    if (smallest_dimension > 0.0 && !(2.0 * g.radius < smallest_dimension))
+        r.fail("radius",
+               fmt::format("a particle diameter below the smallest tank or compartment dimension "
+                           "{} m",
+                           smallest_dimension),
+               fmt::format("{} m (diameter {} m)", g.radius, 2.0 * g.radius));
+    g.density = r.number("density", Range::positive("kg/m^3"));
+    g.restitution = r.number("restitution", g.restitution, {0.0, 1.0, true, false, ""});
+    g.friction = r.number("friction", g.friction, Range::non_negative());
+    g.wall_friction = r.number("wall_friction", g.friction, Range::non_negative());
+    g.rolling_friction = r.number("rolling_friction", g.rolling_friction, Range::non_negative());
+
+    // parameters of the chosen law
+    if (law == "hertz_mindlin") {
+        g.law = ContactLawKind::hertz_mindlin;
+        g.young_modulus = r.number("young_modulus", Range::positive("Pa"));
+        g.poisson_ratio = r.number("poisson_ratio", g.poisson_ratio, {0.0, 0.5, false, true, ""});
+    } else {
+        g.law = ContactLawKind::linear_spring_dashpot;
+        g.normal_stiffness = r.number("normal_stiffness", Range::positive("N/m"));
+        g.tangential_stiffness_ratio = r.number(
+            "tangential_stiffness_ratio", g.tangential_stiffness_ratio, {0.0, 1.0, true, false, ""});
+    }
+
+    // time stepping and neighbour search
+    g.time_step = r.optional_number("time_step", Range::positive("s"));
+    g.time_step_safety =
+        r.number("time_step_safety", g.time_step_safety, {0.0, 1.0, true, false, ""});
+    g.skin = r.number("skin", g.skin, Range::non_negative("m"));
+    r.finish();
+    return g;
+}
+
+CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
+    CargoConfig cargo;
+    const std::string model = r.keyword("model", "granular", {"granular", "liquid", "rigid"});
+    if (model == "liquid")
+        r.fail("model", "\"granular\" or \"rigid\" (the liquid model is not available yet)",
+               "string \"liquid\"");
+    cargo.model = model == "rigid" ? CargoModelKind::rigid : CargoModelKind::granular;
+
+    // exactly one of fill fraction and mass sets the amount
+    cargo.fill_fraction = r.optional_number("fill_fraction", {0.0, 1.0, true, false, ""});
+    cargo.mass = r.optional_number("mass", Range::positive("kg"));
+    if (cargo.fill_fraction && cargo.mass)
+        r.fail("mass", "only one of 'cargo.fill_fraction' and 'cargo.mass'", "both");
+    if (!cargo.fill_fraction && !cargo.mass)
+        r.fail_table("needs one of 'fill_fraction' (a number in (0, 1]) or 'mass' (a number "
+                     "> 0 [kg]), found neither");
+
+    cargo.jitter = r.number("jitter", cargo.jitter, {0.0, 0.5, false, true, ""});
+    cargo.checkpoint = r.optional_path("checkpoint");
+    cargo.granular = read_granular(required_table(r, "granular", "particle radius, density and contact law"), smallest_tank_dimension(tank));
+    r.finish();
+    return cargo;
+}
+
+SettlingConfig read_settling(TableReader r) {
+    SettlingConfig s;
+    s.damping_boost = r.number("damping_boost", s.damping_boost, Range::non_negative("1/s"));
+    s.energy_rate_threshold =
+        r.number("energy_rate_threshold", s.energy_rate_threshold, Range::positive("1/s"));
+    s.max_time = r.number("max_time", s.max_time, Range::positive("s"));
+    s.min_time = r.number("min_time", std::min(s.min_time, s.max_time),
+                          Range::closed(0.0, s.max_time, "s"));
+    r.finish();
+    return s;
+}
+
+MotionConfig read_motion(TableReader r) {
+    static const std::vector<KindKeys> kinds = {
+        {"rest", {}},
+        {"constant_acceleration", {"acceleration", "ramp_time", "initial_velocity"}},
+        {"sine", {"amplitude", "frequency"}},
+        {"roll_sine", {"roll_amplitude_deg", "frequency", "roll_axis_point"}},
+        {"table", {"table"}},
+    };
+    MotionConfig m;
+    const std::string kind = r.keyword("kind", kinds_of(kinds));
+    check_kind_keys(r, "kind", kind, kinds, {"kind"});
+
+    if (kind == "rest") {
+        m.kind = MotionKind::rest;
+    } else if (kind == "constant_acceleration") {
+        m.kind = MotionKind::constant_acceleration;
+        m.acceleration = required_vector3(r, "acceleration", Range::any("m/s^2"));
+        m.ramp_time = r.number("ramp_time", m.ramp_time, Range::non_negative("s"));
+        m.initial_velocity = r.vector3("initial_velocity", m.initial_velocity, Range::any("m/s"));
+    } else if (kind == "sine") {
+        m.kind = MotionKind::sine;
+        m.amplitude = required_vector3(r, "amplitude", Range::any("m"));
+        m.frequency = r.number("frequency", Range::positive("Hz"));
+    } else if (kind == "roll_sine") {
+        m.kind = MotionKind::roll_sine;
+        const double deg = r.number("roll_amplitude_deg", {0.0, 90.0, true, false, "deg"});
+        m.roll_amplitude = deg * std::numbers::pi / 180.0;
+        m.frequency = r.number("frequency", Range::positive("Hz"));
+        m.roll_axis_point = r.vector3("roll_axis_point", m.roll_axis_point, Range::any("m"));
+    } else {
+        m.kind = MotionKind::table;
+        m.table = existing_file(r, "table", "CSV file");
+    }
+    r.finish();
+    return m;
+}
+
+OutputConfig read_output(TableReader r) {
+    OutputConfig o;
+    o.frames_per_second = r.number("frames_per_second", o.frames_per_second,
+                                   Range::non_negative("1/s"));
+    o.samples_per_second =
+        r.number("samples_per_second", o.samples_per_second, Range::positive("1/s"));
+    o.figures = r.boolean("figures", o.figures);
+    o.csv_precision = static_cast<int>(r.integer("csv_precision", o.csv_precision, 3, 17));
+    r.finish();
+    return o;
+}
+
+/// Every top-level key must be a known table; the error lists them.
+void check_top_level(const toml::table& root, const std::filesystem::path& file) {
+    std::vector<std::string> valid = cargo_tables;
+    valid.insert(valid.end(), deferred_tables.begin(), deferred_tables.end());
+    for (const auto& [k, node] : root) {
+        const std::string key(k.str());
+        if (contains(valid, key)) continue;
+        throw ScenarioError(fmt::format(
+            "{}:{}: unknown {} '{}' at top level: expected one of the tables {}", file.string(),
+            node.source().begin.line, node.is_table() ? "table" : "key", key,
+            joined(valid, "[", "]")));
+    }
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::filesystem::path& file) {
+    Scenario s;
+    s.file = file;
+    const toml::table root = parse_toml_file(file);
+    check_top_level(root, file);
+    TableReader top(root, file, "");
+
+    // the cargo side: tables every scenario has
+    s.run = read_run(required_table(top, "run", "at least 'duration'"), file);
+    s.tank = read_tank(required_table(top, "tank", "'shape' and its dimensions"));
+    s.cargo = read_cargo(required_table(top, "cargo", "'fill_fraction' or 'mass', and [cargo.granular]"), s.tank);
+    if (auto t = top.table("settling")) s.settling = read_settling(*t);
+    if (auto t = top.table("output")) s.output = read_output(*t);
+
+    // tables of a coupled run are recognised and left to the vehicle code
+    std::vector<std::pair<std::uint32_t, std::string>> deferred;
+    for (const auto& [k, node] : root) {
+        const std::string key(k.str());
+        if (contains(deferred_tables, key) && top.table(key))
+            deferred.emplace_back(node.source().begin.line, key);
+    }
+    std::sort(deferred.begin(), deferred.end());
+    for (const auto& [line, key] : deferred) s.vehicle_tables.push_back(key);
+    s.has_vehicle = contains(s.vehicle_tables, "vehicle");
+    for (const char* needs_vehicle : {"manoeuvre", "driver"})
+        if (!s.has_vehicle && contains(s.vehicle_tables, needs_vehicle))
+            top.fail(needs_vehicle, "a [vehicle] table alongside it",
+                     fmt::format("[{}] without [vehicle]", needs_vehicle));
+
+    // prescribed motion (cargo alone) or a vehicle (coupled run), never both
+    std::optional<TableReader> motion = top.table("motion");
+    if (motion && s.has_vehicle)
+        top.fail("motion", "either [motion] (cargo alone) or [vehicle] (coupled run)", "both");
+    if (!motion && !s.has_vehicle)
+        throw ScenarioError(fmt::format("{}: missing table [motion] (a cargo-only run prescribes "
+                                        "the tank motion; a coupled run has [vehicle] instead)",
+                                        file.string()));
+    if (motion) s.motion = read_motion(*motion);
+    return s;
+}
+
+}  // namespace cargodyn::scenario
