@@ -1,0 +1,91 @@
+#include "cargodyn/cargo/lattice_fill.hpp"
+
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/geometry/mesh_contact_grid.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace cargodyn::cargo {
+
+namespace {
+
+/// FCC lattice sites inside `part`, at least one radius (plus gap) from its walls, lowest first.
+std::vector<Vec3> lattice_sites(const geometry::TriangleMesh& part, const FillSpec& spec) {
+    const double d = 2.0 * spec.radius * (1.0 + spec.gap);  // nearest-neighbour distance
+    const double a = std::sqrt(2.0) * d;                     // cubic lattice constant
+    Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+    for (const auto& t : part.triangles)
+        for (auto k : t) lo = lo.cwiseMin(part.vertices[k]), hi = hi.cwiseMax(part.vertices[k]);
+    const geometry::MeshContactGrid walls(part, spec.radius);
+    const double clearance = spec.radius * (1.0 + spec.gap);
+    const Vec3 basis[4] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+    std::vector<Vec3> sites;
+    const Vec3 start = lo + Vec3::Constant(clearance);
+    for (double z = start.z(); z <= hi.z(); z += a)
+        for (double y = start.y(); y <= hi.y(); y += a)
+            for (double x = start.x(); x <= hi.x(); x += a)
+                for (const Vec3& b : basis) {
+                    const Vec3 p = Vec3(x, y, z) + a * b;
+                    if ((p.array() > hi.array() - clearance).any()) continue;
+                    if (!geometry::is_inside(part, p)) continue;
+                    geometry::WallContact c[8];
+                    if (walls.find_contacts(p, clearance, c, 8) > 0) continue;
+                    sites.push_back(p);
+                }
+    std::stable_sort(sites.begin(), sites.end(),
+                     [](const Vec3& p, const Vec3& q) { return p.z() < q.z(); });
+    return sites;
+}
+
+}  // namespace
+
+particles::ParticleSet fill_lattice(const geometry::TriangleMesh& mesh, const FillSpec& spec) {
+    const int compartments = geometry::region_count(mesh);
+    const double particle_mass =
+        spec.density * 4.0 / 3.0 * std::numbers::pi * std::pow(spec.radius, 3);
+    std::mt19937_64 rng(spec.seed);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    particles::ParticleSet set;
+
+    for (int r = 0; r < compartments; ++r) {
+        const auto part = geometry::extract_region(mesh, r);
+        const auto sites = lattice_sites(part, spec);
+        if (sites.empty())
+            throw GeometryError(fmt::format(
+                "compartment {} is too small for spheres of radius {} m: no lattice site fits",
+                r, spec.radius));
+        std::size_t take = sites.size();
+        if (spec.fill_fraction) {
+            double zmin = 1e300, zmax = -1e300;
+            for (const auto& t : part.triangles)
+                for (auto k : t) zmin = std::min(zmin, part.vertices[k].z()), zmax = std::max(zmax, part.vertices[k].z());
+            const double level = zmin + *spec.fill_fraction * (zmax - zmin);
+            take = std::upper_bound(sites.begin(), sites.end(), level,
+                                    [](double z, const Vec3& p) { return z < p.z(); }) -
+                   sites.begin();
+        } else if (spec.mass) {
+            const auto wanted = static_cast<std::size_t>(
+                std::llround(*spec.mass / compartments / particle_mass));
+            if (wanted > sites.size())
+                throw GeometryError(fmt::format(
+                    "cargo mass {} kg does not fit: compartment {} holds at most {} spheres "
+                    "({:.1f} kg) on the fill lattice",
+                    *spec.mass, r, sites.size(), sites.size() * particle_mass));
+            take = wanted;
+        }
+        for (std::size_t k = 0; k < take; ++k) {
+            const Vec3 jitter(unit(rng), unit(rng), unit(rng));
+            set.add(sites[k] + spec.jitter * spec.radius * jitter, spec.radius, spec.density);
+        }
+    }
+    if (set.size() == 0)
+        throw GeometryError("the fill produced no particles (fill fraction too small?)");
+    return set;
+}
+
+}  // namespace cargodyn::cargo

@@ -1,0 +1,131 @@
+// One DEM time step of spheres in the tank frame: velocity Verlet (Newmark beta = 0,
+// gamma = 1/2), contact forces between particles and with the tank mesh, gravity and the inertial
+// forces of the moving frame (architecture.md, "Tank frame formulation").
+//
+// Design note: pair forces are computed once per pair into a slot buffer of the half neighbour
+// list and then gathered per particle over the list and its transpose. This costs one extra pass
+// but has no races and a fixed summation order, so a run is bit-for-bit reproducible at a given
+// thread count and equal within round-off across thread counts. The wall wrench is summed from
+// per-particle contributions in index order for the same reason.
+#pragma once
+
+#include "cargodyn/core/rigid_motion.hpp"
+#include "cargodyn/dem/contact_law.hpp"
+#include "cargodyn/geometry/mesh_contact_grid.hpp"
+#include "cargodyn/geometry/triangle_mesh.hpp"
+#include "cargodyn/particles/neighbor_grid.hpp"
+#include "cargodyn/particles/particle_set.hpp"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cargodyn::dem {
+
+/// The stages of a step, in the order step() runs them.
+enum class Stage {
+    integrate_first_half,
+    update_neighbors,
+    pair_forces,
+    wall_forces,
+    body_forces,
+    integrate_second_half,
+    check,
+    count
+};
+const char* stage_name(Stage stage);
+
+struct DemConfig {
+    std::vector<Material> materials{Material{}};
+    std::string law = HertzMindlin::keyword;  ///< a keyword of contact_law_keywords()
+    double skin = 0.0;                  ///< Verlet skin [m]; 0 = 0.4 x largest radius
+    double max_overlap_fraction = 0.5;  ///< stop when an overlap exceeds this x radius [-]
+    double domain_margin = 0.0;         ///< grid box beyond the mesh bounds [m]; 0 = 2 radii
+};
+
+/// Tangential-spring history of one particle pair, by particle id (for checkpoints).
+struct PairHistoryEntry {
+    std::uint32_t owner_id = 0;
+    std::uint32_t partner_id = 0;
+    Vec3 spring = Vec3::Zero();  ///< from the owner's side [m, tank frame]
+};
+
+class DemStep {
+public:
+    /// `mesh` is the tank in the tank frame (its origin is the wrench reference point).
+    DemStep(const DemConfig& config, const geometry::TriangleMesh& mesh,
+            const particles::ParticleSet& particles);
+
+    /// Compute the forces of the current state so the first step starts from them.
+    void prime(particles::ParticleSet& set, const FrameLoads& loads, double damping_rate = 0.0);
+    /// Advance by dt [s]. `loads` hold the frame motion at the end of the step; `damping_rate`
+    /// [1/s] adds global velocity damping (settling only).
+    void step(particles::ParticleSet& set, const FrameLoads& loads, double dt,
+              double damping_rate = 0.0);
+
+    /// Force and torque of the cargo on the tank walls at the end of the last step, about the
+    /// tank-frame origin [N, N m, tank frame].
+    const Wrench& wall_wrench() const { return wall_wrench_; }
+    /// Largest particle-particle or particle-wall overlap at the last force evaluation [m].
+    double max_overlap() const { return max_overlap_; }
+    /// Number of particle-particle contacts at the last force evaluation.
+    std::size_t contact_count() const { return contacts_; }
+    /// Seconds spent in each stage since construction.
+    const std::array<double, static_cast<int>(Stage::count)>& stage_seconds() const {
+        return stage_seconds_;
+    }
+    const particles::NeighborGrid& neighbors() const { return grid_; }
+    const ContactLawTable& law() const { return law_; }
+
+    /// History for a checkpoint: pair springs and the positions the neighbour list was built at.
+    std::vector<PairHistoryEntry> pair_history(const particles::ParticleSet& set) const;
+    std::span<const Vec3> positions_at_build() const { return x_at_build_; }
+    /// Restore what pair_history() and positions_at_build() returned, so that the next step is
+    /// bit-for-bit the one an uninterrupted run would take.
+    void restore(const particles::ParticleSet& set, std::span<const Vec3> positions_at_build,
+                 const std::vector<PairHistoryEntry>& history);
+
+private:
+    void compute_forces(particles::ParticleSet& set, const FrameLoads& loads, double dt,
+                        double damping_rate);
+    void integrate_velocity_half(particles::ParticleSet& set, double dt);
+    void integrate_positions(particles::ParticleSet& set, double dt);
+    void update_neighbors(particles::ParticleSet& set);
+    void rebuild_list(const particles::ParticleSet& set, std::span<const Vec3> x,
+                      const std::vector<PairHistoryEntry>& history);
+    template <class Law, class Table>
+    void add_pair_forces(particles::ParticleSet& set, const Table& table, double dt);
+    template <class Law, class Table>
+    void add_wall_forces(particles::ParticleSet& set, const Table& table, double dt);
+    void add_body_forces(particles::ParticleSet& set, const FrameLoads& loads, double damping_rate);
+    void check(const particles::ParticleSet& set, Stage after) const;
+
+    DemConfig config_;
+    ContactLawTable law_;
+    geometry::MeshContactGrid walls_;
+    particles::NeighborGrid grid_;
+    std::vector<Vec3> x_at_build_;
+
+    // per pair slot of the half list
+    std::vector<Vec3> spring_;       ///< tangential spring, owner's side [m]
+    std::vector<Vec3> pair_force_;   ///< force on the owner [N]
+    std::vector<Vec3> pair_torque_;  ///< -(n x F_t) [N]: torque on either particle / its radius
+    std::vector<Vec3> pair_roll_;    ///< rolling torque on the owner [N m]
+
+    // per particle
+    std::vector<Vec3> wall_force_;   ///< force of the particle on the walls [N]
+    std::vector<Vec3> wall_moment_;  ///< its moment about the tank-frame origin [N m]
+    std::vector<double> overlap_;    ///< largest overlap of the particle [m]
+
+    Wrench wall_wrench_;
+    double max_overlap_ = 0.0;
+    std::size_t contacts_ = 0;
+    std::array<double, static_cast<int>(Stage::count)> stage_seconds_{};
+};
+
+/// Time step [s] from the stiffest contact: `safety` x the linear contact duration, or x the
+/// Rayleigh time for Hertz-Mindlin.
+double stable_time_step(const DemConfig& config, double min_radius, double safety);
+
+}  // namespace cargodyn::dem

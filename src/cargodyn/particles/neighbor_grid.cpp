@@ -1,0 +1,139 @@
+#include "cargodyn/particles/neighbor_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cargodyn::particles {
+
+NeighborGrid::NeighborGrid(const Vec3& domain_min, const Vec3& domain_max, double max_radius,
+                           double skin)
+    : min_(domain_min), cell_size_(2.0 * max_radius + skin), skin_(skin) {
+    for (int d = 0; d < 3; ++d) {
+        const double extent = std::max(domain_max[d] - domain_min[d], cell_size_);
+        dims_[d] = std::max(1, static_cast<int>(std::floor(extent / cell_size_)));
+        // avoid absurd grids for a huge domain of tiny particles
+        dims_[d] = std::min(dims_[d], 1024);
+    }
+    cell_start_.assign(static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2] + 1, 0);
+}
+
+std::array<int, 3> NeighborGrid::cell_of(const Vec3& p) const {
+    std::array<int, 3> c;
+    for (int d = 0; d < 3; ++d) {
+        const double s = (p[d] - min_[d]) / cell_size_;
+        const int k = std::isfinite(s) ? static_cast<int>(std::floor(s)) : 0;
+        c[d] = std::clamp(k, 0, dims_[d] - 1);
+    }
+    return c;
+}
+
+std::size_t NeighborGrid::cell_index(const std::array<int, 3>& c) const {
+    return (static_cast<std::size_t>(c[2]) * dims_[1] + c[1]) * dims_[0] + c[0];
+}
+
+bool NeighborGrid::needs_rebuild(std::span<const Vec3> x) const {
+    if (x.size() != x_at_build_.size()) return true;
+    const double limit2 = 0.25 * skin_ * skin_;
+    bool moved = false;
+#pragma omp parallel for reduction(|| : moved)
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if ((x[i] - x_at_build_[i]).squaredNorm() > limit2) moved = true;
+    return moved;
+}
+
+void NeighborGrid::bin(std::span<const Vec3> x) {
+    const std::size_t cells = cell_start_.size() - 1;
+    std::vector<std::uint32_t> cell(x.size());
+    std::fill(cell_start_.begin(), cell_start_.end(), 0);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        cell[i] = static_cast<std::uint32_t>(cell_index(cell_of(x[i])));
+        ++cell_start_[cell[i] + 1];
+    }
+    for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+    cell_particles_.resize(x.size());
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < x.size(); ++i)
+        cell_particles_[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+std::vector<std::uint32_t> NeighborGrid::cell_order(std::span<const Vec3> x) const {
+    NeighborGrid scratch = *this;
+    scratch.bin(x);
+    return scratch.cell_particles_;
+}
+
+void NeighborGrid::build(std::span<const Vec3> x, std::span<const double> radius) {
+    bin(x);
+    const std::size_t n = x.size();
+    offsets_.assign(n + 1, 0);
+
+    // visit the 27 cells around i and call f(j) for every j > i within range
+    auto for_each_partner = [&](std::size_t i, auto&& f) {
+        const auto c = cell_of(x[i]);
+        for (int dz = -1; dz <= 1; ++dz) {
+            const int cz = c[2] + dz;
+            if (cz < 0 || cz >= dims_[2]) continue;
+            for (int dy = -1; dy <= 1; ++dy) {
+                const int cy = c[1] + dy;
+                if (cy < 0 || cy >= dims_[1]) continue;
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int cx = c[0] + dx;
+                    if (cx < 0 || cx >= dims_[0]) continue;
+                    const std::size_t cell = cell_index({cx, cy, cz});
+                    for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+                        const std::uint32_t j = cell_particles_[k];
+                        if (j <= i) continue;
+                        const double range = radius[i] + radius[j] + skin_;
+                        if ((x[i] - x[j]).squaredNorm() < range * range) f(j);
+                    }
+                }
+            }
+        }
+    };
+
+    // pass 1 counts, pass 2 fills: no locks, same result for any thread count
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint32_t count = 0;
+        for_each_partner(i, [&](std::uint32_t) { ++count; });
+        offsets_[i + 1] = count;
+    }
+    for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+    partner_.resize(offsets_[n]);
+    owner_.resize(offsets_[n]);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint32_t slot = offsets_[i];
+        for_each_partner(i, [&](std::uint32_t j) {
+            owner_[slot] = static_cast<std::uint32_t>(i);
+            partner_[slot++] = j;
+        });
+        // sorted partners make slot order independent of cell traversal details
+        std::sort(partner_.begin() + offsets_[i], partner_.begin() + offsets_[i + 1]);
+    }
+
+    // transpose: for each particle the slots in which it is the partner
+    reverse_offsets_.assign(n + 1, 0);
+    for (std::uint32_t j : partner_) ++reverse_offsets_[j + 1];
+    for (std::size_t i = 0; i < n; ++i) reverse_offsets_[i + 1] += reverse_offsets_[i];
+    reverse_slots_.resize(partner_.size());
+    std::vector<std::uint32_t> fill(reverse_offsets_.begin(), reverse_offsets_.end() - 1);
+    for (std::uint32_t slot = 0; slot < partner_.size(); ++slot)
+        reverse_slots_[fill[partner_[slot]]++] = slot;
+
+    x_at_build_.assign(x.begin(), x.end());
+    ++builds_;
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(
+    std::span<const Vec3> x, std::span<const double> radius, double skin) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    for (std::uint32_t i = 0; i < x.size(); ++i)
+        for (std::uint32_t j = i + 1; j < x.size(); ++j) {
+            const double range = radius[i] + radius[j] + skin;
+            if ((x[i] - x[j]).squaredNorm() < range * range) pairs.emplace_back(i, j);
+        }
+    return pairs;
+}
+
+}  // namespace cargodyn::particles

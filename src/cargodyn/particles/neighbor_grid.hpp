@@ -1,0 +1,68 @@
+// Uniform cell list with a Verlet skin, producing a half neighbour list (each pair once, owned by
+// the lower index) in CSR form plus its transpose, so forces can be computed once per pair and
+// gathered per particle without races (deterministic for any thread count).
+//
+// Design note: a full list (each pair twice) needs no transpose but evaluates every contact law
+// twice; a half list with atomic or per-thread scatter is racy or thread-count dependent. Pair
+// forces into a per-slot buffer followed by a gather over the list and its transpose costs one
+// extra pass over memory and keeps the sum order fixed. Measured in docs/benchmarks.md.
+#pragma once
+
+#include "cargodyn/core/types.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace cargodyn::particles {
+
+class NeighborGrid {
+public:
+    /// The grid covers [domain_min, domain_max]; particles outside are binned in the border
+    /// cells (still found, only slower). `max_radius` and `skin` set the cell edge.
+    NeighborGrid(const Vec3& domain_min, const Vec3& domain_max, double max_radius, double skin);
+
+    /// True when any particle moved more than half the skin since the last build.
+    bool needs_rebuild(std::span<const Vec3> x) const;
+    /// Particle order by cell (for sort_by_cell before build): order[k] = old index.
+    std::vector<std::uint32_t> cell_order(std::span<const Vec3> x) const;
+    /// Build the half list of pairs i < j with |x_i - x_j| < r_i + r_j + skin.
+    void build(std::span<const Vec3> x, std::span<const double> radius);
+
+    /// Pair slots owned by i are [offsets()[i], offsets()[i+1]); partner()[slot] is j > i.
+    std::span<const std::uint32_t> offsets() const { return offsets_; }
+    std::span<const std::uint32_t> partner() const { return partner_; }
+    /// Slots in which i is the partner: [reverse_offsets()[i], reverse_offsets()[i+1]) into
+    /// reverse_slots().
+    std::span<const std::uint32_t> reverse_offsets() const { return reverse_offsets_; }
+    std::span<const std::uint32_t> reverse_slots() const { return reverse_slots_; }
+    /// Owner of each slot.
+    std::span<const std::uint32_t> owner() const { return owner_; }
+
+    std::size_t pair_count() const { return partner_.size(); }
+    double skin() const { return skin_; }
+    double cell_size() const { return cell_size_; }
+    std::size_t build_count() const { return builds_; }
+
+private:
+    std::array<int, 3> cell_of(const Vec3& p) const;
+    std::size_t cell_index(const std::array<int, 3>& c) const;
+    void bin(std::span<const Vec3> x);
+
+    Vec3 min_;
+    double cell_size_;
+    double skin_;
+    std::array<int, 3> dims_;
+    std::vector<std::uint32_t> cell_start_;      // CSR over cells, size cells + 1
+    std::vector<std::uint32_t> cell_particles_;  // particle indices ordered by cell
+    std::vector<std::uint32_t> offsets_, partner_, owner_;
+    std::vector<std::uint32_t> reverse_offsets_, reverse_slots_;
+    std::vector<Vec3> x_at_build_;
+    std::size_t builds_ = 0;
+};
+
+/// Reference neighbour search by brute force (the oracle of the tests).
+std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(
+    std::span<const Vec3> x, std::span<const double> radius, double skin);
+
+}  // namespace cargodyn::particles

@@ -1,0 +1,93 @@
+// Neighbour search against brute force (the oracle) on random polydisperse configurations.
+#include "cargodyn/particles/neighbor_grid.hpp"
+#include "cargodyn/particles/particle_set.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+namespace cargodyn::particles {
+namespace {
+
+using Pairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+Pairs grid_pairs(const NeighborGrid& g) {
+    Pairs out;
+    for (std::size_t s = 0; s < g.pair_count(); ++s) out.emplace_back(g.owner()[s], g.partner()[s]);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+struct Cloud {
+    std::vector<Vec3> x;
+    std::vector<double> r;
+};
+
+Cloud random_cloud(std::size_t n, double box, std::uint64_t seed, double spill = 0.0) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> pos(-spill, box + spill), rad(0.004, 0.006);
+    Cloud c;
+    for (std::size_t i = 0; i < n; ++i) {
+        c.x.emplace_back(pos(rng), pos(rng), pos(rng));
+        c.r.push_back(rad(rng));
+    }
+    return c;
+}
+
+TEST(NeighborGrid, EqualsBruteForceOnRandomConfigurations) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+        const Cloud c = random_cloud(3000, 0.2, seed);
+        NeighborGrid g(Vec3::Zero(), Vec3::Constant(0.2), 0.006, 0.002);
+        g.build(c.x, c.r);
+        auto expected = brute_force_pairs(c.x, c.r, 0.002);
+        std::sort(expected.begin(), expected.end());
+        EXPECT_EQ(grid_pairs(g), expected) << "seed " << seed;
+        EXPECT_GT(expected.size(), 1000u);
+    }
+}
+
+TEST(NeighborGrid, FindsPairsOfParticlesOutsideTheDomain) {
+    const Cloud c = random_cloud(1500, 0.1, 7, 0.05);
+    NeighborGrid g(Vec3::Zero(), Vec3::Constant(0.1), 0.006, 0.002);
+    g.build(c.x, c.r);
+    auto expected = brute_force_pairs(c.x, c.r, 0.002);
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(grid_pairs(g), expected);
+}
+
+TEST(NeighborGrid, TransposeListsEverySlotOnceUnderItsPartner) {
+    const Cloud c = random_cloud(2000, 0.15, 11);
+    NeighborGrid g(Vec3::Zero(), Vec3::Constant(0.15), 0.006, 0.002);
+    g.build(c.x, c.r);
+    std::vector<int> seen(g.pair_count(), 0);
+    for (std::size_t j = 0; j < c.x.size(); ++j)
+        for (auto k = g.reverse_offsets()[j]; k < g.reverse_offsets()[j + 1]; ++k) {
+            const auto s = g.reverse_slots()[k];
+            EXPECT_EQ(g.partner()[s], j);
+            ++seen[s];
+        }
+    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int k) { return k == 1; }));
+}
+
+TEST(NeighborGrid, RebuildIsNeededOnlyAfterHalfTheSkin) {
+    Cloud c = random_cloud(100, 0.1, 5);
+    NeighborGrid g(Vec3::Zero(), Vec3::Constant(0.1), 0.006, 0.002);
+    g.build(c.x, c.r);
+    EXPECT_FALSE(g.needs_rebuild(c.x));
+    c.x[42].x() += 0.0009;  // less than skin / 2
+    EXPECT_FALSE(g.needs_rebuild(c.x));
+    c.x[42].x() += 0.0002;  // now beyond
+    EXPECT_TRUE(g.needs_rebuild(c.x));
+}
+
+TEST(NeighborGrid, CellOrderIsAPermutation) {
+    const Cloud c = random_cloud(500, 0.1, 9);
+    NeighborGrid g(Vec3::Zero(), Vec3::Constant(0.1), 0.006, 0.002);
+    auto order = g.cell_order(c.x);
+    std::sort(order.begin(), order.end());
+    for (std::uint32_t i = 0; i < order.size(); ++i) EXPECT_EQ(order[i], i);
+}
+
+}  // namespace
+}  // namespace cargodyn::particles
