@@ -90,9 +90,14 @@ TableReader required_table(TableReader& parent, const std::string& key, const ch
                                     hint));
 }
 
+/// Interior length of one compartment along x [m], as geometry's tank builders make it.
+double compartment_length(const TankConfig& tank) {
+    return (tank.length - (tank.compartments - 1) * tank.baffle_thickness) / tank.compartments;
+}
+
 /// The smallest inner dimension a particle must fit in [m]; 0 for an STL tank (unknown here).
 double smallest_tank_dimension(const TankConfig& tank) {
-    const double compartment = tank.length / tank.compartments;
+    const double compartment = compartment_length(tank);
     switch (tank.shape) {
         case TankShape::box: return std::min({compartment, tank.width, tank.height});
         case TankShape::cylinder: return std::min(compartment, 2.0 * tank.radius);
@@ -148,12 +153,12 @@ TankConfig read_tank(TableReader r) {
         tank.compartments = static_cast<int>(r.integer("compartments", 1, 1, 16));
         tank.baffle_thickness =
             r.number("baffle_thickness", tank.baffle_thickness, Range::positive("m"));
-        const double compartment_length = tank.length / tank.compartments;
-        if (tank.compartments > 1 && !(tank.baffle_thickness < compartment_length))
+        const double interior = compartment_length(tank);
+        if (tank.compartments > 1 && !(tank.baffle_thickness < interior))
             r.fail("baffle_thickness",
-                   fmt::format("less than the compartment length {} m (length {} m / {} "
-                               "compartments)",
-                               compartment_length, tank.length, tank.compartments),
+                   fmt::format("less than the interior length of a compartment, {:.6g} m ((length - "
+                               "(compartments - 1) baffle_thickness) / compartments)",
+                               interior),
                    fmt::format("{} m", tank.baffle_thickness));
     }
 
@@ -180,7 +185,7 @@ GranularConfig read_granular(TableReader r, double smallest_dimension) {
     if (smallest_dimension > 0.0 && !(2.0 * g.radius < smallest_dimension))
         r.fail("radius",
                fmt::format("a particle diameter below the smallest tank or compartment dimension "
-                           "{} m",
+                           "{:.6g} m",
                            smallest_dimension),
                fmt::format("{} m (diameter {} m)", g.radius, 2.0 * g.radius));
     g.density = r.number("density", Range::positive("kg/m^3"));

@@ -256,7 +256,7 @@ TEST_F(ScenarioFiles, BaffleThickerThanCompartmentIsRejected) {
     const std::string m = error_for(
         edited("height = 0.5", "height = 0.5\ncompartments = 4\nbaffle_thickness = 0.3"));
     EXPECT_TRUE(mentions(m, "'tank.baffle_thickness'"));
-    EXPECT_TRUE(mentions(m, "less than the compartment length 0.25 m"));
+    EXPECT_TRUE(mentions(m, "less than the interior length of a compartment, 0.025 m"));
 }
 
 TEST_F(ScenarioFiles, PoissonRatioOfOneHalfIsRejected) {
