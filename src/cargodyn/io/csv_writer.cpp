@@ -13,9 +13,7 @@ namespace cargodyn::io {
 namespace {
 
 /// Characters that would need CSV quoting; column names are program-chosen, so refuse them.
-bool is_plain_cell(const std::string& s) {
-    return s.find_first_of(",\"\n\r") == std::string::npos;
-}
+bool is_plain_cell(const std::string& s) { return s.find_first_of(",\"\n\r") == std::string::npos; }
 
 }  // namespace
 
@@ -43,17 +41,18 @@ CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<CsvColumn> c
 void CsvWriter::write_header() {
     if (columns_.empty()) throw IoError(fmt::format("{}: a CSV table needs a column", label_));
     if (precision_ < 1 || precision_ > 17)
-        throw IoError(fmt::format("{}: CSV precision must be 1 to 17 digits, found {}", label_,
-                                  precision_));
+        throw IoError(
+            fmt::format("{}: CSV precision must be 1 to 17 digits, found {}", label_, precision_));
 
     std::string header;
     for (std::size_t i = 0; i < columns_.size(); ++i) {
         const CsvColumn& c = columns_[i];
         if (c.name.empty() || !is_plain_cell(c.name) || !is_plain_cell(c.unit) ||
             c.unit.find_first_of("[]") != std::string::npos)
-            throw IoError(fmt::format("{}: column {}: expected a name and unit without comma, "
-                                      "quote, bracket or newline, found '{}'",
-                                      label_, i, csv_header_cell(c)));
+            throw IoError(
+                fmt::format("{}: column {}: expected a name and unit without comma, "
+                            "quote, bracket or newline, found '{}'",
+                            label_, i, csv_header_cell(c)));
         if (i) header += ',';
         header += csv_header_cell(c);
     }
@@ -71,9 +70,12 @@ void CsvWriter::write_row(std::span<const double> values) {
     for (std::size_t i = 0; i < values.size(); ++i) {
         if (i) line_ += ',';
         const double v = values[i];
-        if (std::isnan(v)) line_ += "nan";
-        else if (std::isinf(v)) line_ += v > 0 ? "inf" : "-inf";
-        else fmt::format_to(std::back_inserter(line_), "{:.{}g}", v, precision_);
+        if (std::isnan(v))
+            line_ += "nan";
+        else if (std::isinf(v))
+            line_ += v > 0 ? "inf" : "-inf";
+        else
+            fmt::format_to(std::back_inserter(line_), "{:.{}g}", v, precision_);
     }
     line_ += '\n';
     out_->write(line_.data(), static_cast<std::streamsize>(line_.size()));

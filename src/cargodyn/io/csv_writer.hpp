@@ -27,7 +27,7 @@ std::string csv_header_cell(const CsvColumn& column);
 /// as "nan", "inf", "-inf". Throws IoError on a bad column name, a row of the wrong length, or
 /// a failed write.
 class CsvWriter {
-public:
+  public:
     /// Writes to `out`, which must outlive the writer; `label` names it in messages.
     CsvWriter(std::ostream& out, std::vector<CsvColumn> columns, int precision = 10,
               std::string label = "<stream>");
@@ -47,7 +47,7 @@ public:
     int precision() const { return precision_; }
     std::size_t rows() const { return rows_; }  ///< data rows written so far
 
-private:
+  private:
     void write_header();
     void check_stream() const;
 

@@ -19,13 +19,27 @@ std::string json_quote(std::string_view s) {
     for (const char c : s) {
         // RFC 8259 section 7: quote, backslash and control characters must be escaped
         switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\b': out += "\\b"; break;
-            case '\f': out += "\\f"; break;
-            case '\n': out += "\\n"; break;
-            case '\r': out += "\\r"; break;
-            case '\t': out += "\\t"; break;
+            case '"':
+                out += "\\\"";
+                break;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\b':
+                out += "\\b";
+                break;
+            case '\f':
+                out += "\\f";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\r':
+                out += "\\r";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
             default:
                 if (static_cast<unsigned char>(c) < 0x20)
                     out += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
@@ -79,11 +93,16 @@ void JsonValue::dump_to(std::string& out, int indent, int depth) const {
         out.append(static_cast<std::size_t>(indent * level), ' ');
     };
 
-    if (is_null()) out += "null";
-    else if (const bool* b = std::get_if<bool>(&value_)) out += *b ? "true" : "false";
-    else if (const long long* i = std::get_if<long long>(&value_)) out += fmt::format("{}", *i);
-    else if (const double* x = std::get_if<double>(&value_)) out += json_number(*x);
-    else if (const std::string* s = std::get_if<std::string>(&value_)) out += json_quote(*s);
+    if (is_null())
+        out += "null";
+    else if (const bool* b = std::get_if<bool>(&value_))
+        out += *b ? "true" : "false";
+    else if (const long long* i = std::get_if<long long>(&value_))
+        out += fmt::format("{}", *i);
+    else if (const double* x = std::get_if<double>(&value_))
+        out += json_number(*x);
+    else if (const std::string* s = std::get_if<std::string>(&value_))
+        out += json_quote(*s);
     else if (const Array* a = std::get_if<Array>(&value_)) {
         out += '[';
         for (std::size_t k = 0; k < a->size(); ++k) {

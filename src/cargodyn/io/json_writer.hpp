@@ -16,7 +16,7 @@ namespace cargodyn::io {
 
 /// One JSON value: null, boolean, number (integer or double), string, array or object.
 class JsonValue {
-public:
+  public:
     using Array = std::vector<JsonValue>;
     using Object = std::vector<std::pair<std::string, JsonValue>>;  ///< in insertion order
 
@@ -45,7 +45,9 @@ public:
     /// An empty object.
     static JsonValue object() { return JsonValue(Object{}); }
     /// An array of the given values.
-    static JsonValue array(std::initializer_list<JsonValue> items = {}) { return JsonValue(Array(items)); }
+    static JsonValue array(std::initializer_list<JsonValue> items = {}) {
+        return JsonValue(Array(items));
+    }
 
     bool is_null() const { return std::holds_alternative<std::monostate>(value_); }
     bool is_object() const { return std::holds_alternative<Object>(value_); }
@@ -62,7 +64,7 @@ public:
     /// Serialise: `indent` spaces per level with one member per line, or one line when < 0.
     std::string dump(int indent = 2) const;
 
-private:
+  private:
     void dump_to(std::string& out, int indent, int depth) const;
 
     std::variant<std::monostate, bool, long long, double, std::string, Array, Object> value_;

@@ -41,13 +41,15 @@ RunDirectory::RunDirectory(fs::path target, bool overwrite)
 
     // fail before any work is done rather than at the end of a long run
     if (fs::exists(target_, ec) && !overwrite_)
-        throw IoError(fmt::format("{}: the run directory already exists (choose another one, or "
-                                  "ask to overwrite it)",
-                                  target_.string()));
+        throw IoError(
+            fmt::format("{}: the run directory already exists (choose another one, or "
+                        "ask to overwrite it)",
+                        target_.string()));
     if (fs::exists(temporary_, ec))
-        throw IoError(fmt::format("{}: the temporary run directory already exists (left by "
-                                  "another run with the same process id?); remove it",
-                                  temporary_.string()));
+        throw IoError(
+            fmt::format("{}: the temporary run directory already exists (left by "
+                        "another run with the same process id?); remove it",
+                        temporary_.string()));
 
     if (target_.has_parent_path()) {
         fs::create_directories(target_.parent_path(), ec);
@@ -68,9 +70,10 @@ RunDirectory::~RunDirectory() {
 
 fs::path RunDirectory::path(const std::string& name) const {
     if (committed_)
-        throw IoError(fmt::format("{}: the run directory is committed; '{}' can no longer be "
-                                  "written into it",
-                                  target_.string(), name));
+        throw IoError(
+            fmt::format("{}: the run directory is committed; '{}' can no longer be "
+                        "written into it",
+                        target_.string(), name));
     const fs::path relative = fs::path(name).lexically_normal();
     if (name.empty() || relative.is_absolute() || *relative.begin() == "..")
         throw IoError(fmt::format("{}: expected a file name inside the run directory, found '{}'",
@@ -90,9 +93,10 @@ void RunDirectory::commit() {
     std::error_code ec;
     const bool target_exists = fs::exists(target_, ec);
     if (target_exists && !overwrite_)
-        throw IoError(fmt::format("{}: the run directory appeared while the run was going; the "
-                                  "results are not moved there",
-                                  target_.string()));
+        throw IoError(
+            fmt::format("{}: the run directory appeared while the run was going; the "
+                        "results are not moved there",
+                        target_.string()));
 
     // move an old result aside, put the new one in place, then delete the old one
     fs::path old;

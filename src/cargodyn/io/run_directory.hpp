@@ -18,7 +18,7 @@ namespace cargodyn::io {
 /// two renames, and never half-written. Linux's renameat2(RENAME_EXCHANGE) would close that gap
 /// but is not portable.
 class RunDirectory {
-public:
+  public:
     /// Create the temporary folder (and the target's parent folders). Throws IoError when the
     /// target exists and `overwrite` is false, or when the temporary folder cannot be created.
     explicit RunDirectory(std::filesystem::path target, bool overwrite = false);
@@ -42,7 +42,7 @@ public:
     const std::filesystem::path& target() const { return target_; }
     const std::filesystem::path& temporary() const { return temporary_; }
 
-private:
+  private:
     std::filesystem::path target_;
     std::filesystem::path temporary_;
     bool overwrite_;

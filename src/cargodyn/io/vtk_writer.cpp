@@ -28,11 +28,20 @@ std::string xml_escaped(const std::string& s) {
     std::string out;
     for (const char c : s) {
         switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                out += c;
         }
     }
     return out;
@@ -43,7 +52,7 @@ struct DataArray {
     std::string name;
     const char* type;  ///< "Float64" or "Int64"
     int components;
-    std::vector<double> reals;         ///< Float64 values
+    std::vector<double> reals;           ///< Float64 values
     std::vector<std::int64_t> integers;  ///< Int64 values
 
     std::size_t count() const { return reals.empty() ? integers.size() : reals.size(); }
@@ -57,7 +66,7 @@ DataArray integer_array(std::string name) { return {std::move(name), "Int64", 1,
 
 /// Writes a PolyData file from its point data, points and one kind of cell (verts or polys).
 class PolyDataFile {
-public:
+  public:
     PolyDataFile(VtkEncoding encoding, std::size_t points) : encoding_(encoding), points_(points) {}
 
     void write(std::ostream& out, const std::vector<DataArray>& point_data, const DataArray& points,
@@ -67,10 +76,11 @@ public:
             << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
                "header_type=\"UInt64\">\n"
             << "  <PolyData>\n"
-            << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" "
-                           "NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"{}\">\n",
-                           points_, std::string(cell_kind) == "Verts" ? cells : 0,
-                           std::string(cell_kind) == "Polys" ? cells : 0);
+            << fmt::format(
+                   "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" "
+                   "NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"{}\">\n",
+                   points_, std::string(cell_kind) == "Verts" ? cells : 0,
+                   std::string(cell_kind) == "Polys" ? cells : 0);
 
         // headers in file order; appended arrays follow in the same order
         std::vector<const DataArray*> appended;
@@ -107,15 +117,16 @@ public:
         out << "</VTKFile>\n";
     }
 
-private:
+  private:
     void header(std::ostream& out, const DataArray& a, const char* indent,
                 std::vector<const DataArray*>& appended) {
         const std::string components =
             a.components > 1 ? fmt::format(" NumberOfComponents=\"{}\"", a.components) : "";
         if (encoding_ == VtkEncoding::binary) {
-            out << fmt::format("{}<DataArray type=\"{}\" Name=\"{}\"{} format=\"appended\" "
-                               "offset=\"{}\"/>\n",
-                               indent, a.type, xml_escaped(a.name), components, offset_);
+            out << fmt::format(
+                "{}<DataArray type=\"{}\" Name=\"{}\"{} format=\"appended\" "
+                "offset=\"{}\"/>\n",
+                indent, a.type, xml_escaped(a.name), components, offset_);
             offset_ += sizeof(std::uint64_t) + a.bytes();
             appended.push_back(&a);
             return;
@@ -142,8 +153,9 @@ private:
 void check_length(const std::filesystem::path& file, const char* field, std::size_t found,
                   std::size_t expected) {
     if (found != expected)
-        throw IoError(fmt::format("{}: VTK field '{}': expected {} values (one per point), found {}",
-                                  file.string(), field, expected, found));
+        throw IoError(
+            fmt::format("{}: VTK field '{}': expected {} values (one per point), found {}",
+                        file.string(), field, expected, found));
 }
 
 DataArray points_array(std::span<const Vec3> x) {
@@ -208,9 +220,10 @@ void write_mesh_vtp(const std::filesystem::path& file, const std::vector<Vec3>& 
     for (std::size_t t = 0; t < triangles.size(); ++t) {
         for (const std::uint32_t k : triangles[t]) {
             if (k >= vertices.size())
-                throw IoError(fmt::format("{}: triangle {} names vertex {}, but the mesh has {} "
-                                          "vertices",
-                                          file.string(), t, k, vertices.size()));
+                throw IoError(
+                    fmt::format("{}: triangle {} names vertex {}, but the mesh has {} "
+                                "vertices",
+                                file.string(), t, k, vertices.size()));
             connectivity.integers.push_back(k);
         }
         offsets.integers.push_back(static_cast<std::int64_t>(3 * (t + 1)));
@@ -227,10 +240,10 @@ PvdIndex::PvdIndex(std::filesystem::path file) : file_(std::move(file)) {}
 
 void PvdIndex::add(double time, const std::filesystem::path& dataset) {
     if (!std::isfinite(time) || (!entries_.empty() && time < entries_.back().time))
-        throw IoError(fmt::format("{}: data set {} at time {} s: expected a finite time not "
-                                  "before the last one, {} s",
-                                  file_.string(), dataset.string(), time,
-                                  entries_.empty() ? 0.0 : entries_.back().time));
+        throw IoError(fmt::format(
+            "{}: data set {} at time {} s: expected a finite time not "
+            "before the last one, {} s",
+            file_.string(), dataset.string(), time, entries_.empty() ? 0.0 : entries_.back().time));
     std::filesystem::path relative = dataset;
     if (dataset.is_absolute()) {
         const std::filesystem::path folder =
@@ -248,9 +261,10 @@ void PvdIndex::write() const {
             << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
             << "  <Collection>\n";
         for (const Entry& e : entries_)
-            out << fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" "
-                               "file=\"{}\"/>\n",
-                               e.time, xml_escaped(e.dataset));
+            out << fmt::format(
+                "    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" "
+                "file=\"{}\"/>\n",
+                e.time, xml_escaped(e.dataset));
         out << "  </Collection>\n"
             << "</VTKFile>\n";
     });

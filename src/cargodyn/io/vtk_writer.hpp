@@ -45,7 +45,7 @@ void write_mesh_vtp(const std::filesystem::path& file, const std::vector<Vec3>& 
 /// A ParaView collection (.pvd) listing data files by time; rewritten (atomically) after each
 /// add() so it is complete whenever the run stops.
 class PvdIndex {
-public:
+  public:
     /// The index file to write, e.g. RUN_DIR/particles.pvd; nothing is written until add().
     explicit PvdIndex(std::filesystem::path file);
 
@@ -57,10 +57,10 @@ public:
     const std::filesystem::path& file() const { return file_; }
     std::size_t size() const { return entries_.size(); }
 
-private:
+  private:
     struct Entry {
-        double time;           ///< [s]
-        std::string dataset;   ///< path relative to the index's folder
+        double time;          ///< [s]
+        std::string dataset;  ///< path relative to the index's folder
     };
     void write() const;
 

@@ -21,7 +21,8 @@ std::string vector_text(const std::array<double, 3>& a) {
 /// Cross-section of a horizontal cylinder of radius r filled to height h [m^2].
 double circular_segment_area(double r, double h) {
     const double d = r - h;
-    return r * r * std::acos(std::clamp(d / r, -1.0, 1.0)) - d * std::sqrt(std::max(0.0, 2.0 * r * h - h * h));
+    return r * r * std::acos(std::clamp(d / r, -1.0, 1.0)) -
+           d * std::sqrt(std::max(0.0, 2.0 * r * h - h * h));
 }
 
 std::string tank_text(const TankConfig& t) {
@@ -34,7 +35,9 @@ std::string tank_text(const TankConfig& t) {
             s = fmt::format("cylinder radius {} m, length {} m, {} segments", t.radius, t.length,
                             t.segments);
             break;
-        case TankShape::stl: s = fmt::format("stl mesh {}", t.mesh.string()); break;
+        case TankShape::stl:
+            s = fmt::format("stl mesh {}", t.mesh.string());
+            break;
     }
     if (t.shape != TankShape::stl) {
         s += fmt::format(", {} compartment{}", t.compartments, t.compartments > 1 ? "s" : "");
@@ -67,7 +70,8 @@ std::string cargo_text(const Scenario& scenario) {
 
 std::string motion_text(const MotionConfig& m) {
     switch (m.kind) {
-        case MotionKind::rest: return "rest";
+        case MotionKind::rest:
+            return "rest";
         case MotionKind::constant_acceleration:
             return fmt::format("constant_acceleration {} m/s^2, ramp {} s, initial velocity {} m/s",
                                vector_text(m.acceleration), m.ramp_time,
@@ -79,7 +83,8 @@ std::string motion_text(const MotionConfig& m) {
             return fmt::format("roll_sine amplitude {} deg at {} Hz about an axis through {} m",
                                m.roll_amplitude * 180.0 / std::numbers::pi, m.frequency,
                                vector_text(m.roll_axis_point));
-        case MotionKind::table: return fmt::format("table {}", m.table.string());
+        case MotionKind::table:
+            return fmt::format("table {}", m.table.string());
     }
     return "";
 }
@@ -98,11 +103,14 @@ double estimated_particle_count(const Scenario& scenario) {
     const double length = t.length - (t.compartments - 1) * t.baffle_thickness;
     double filled = 0.0;
     switch (t.shape) {
-        case TankShape::box: filled = length * t.width * t.height * f; break;
+        case TankShape::box:
+            filled = length * t.width * t.height * f;
+            break;
         case TankShape::cylinder:
             filled = length * circular_segment_area(t.radius, 2.0 * t.radius * f);
             break;
-        case TankShape::stl: return 0.0;
+        case TankShape::stl:
+            return 0.0;
     }
     return packing_fraction * filled / particle_volume;
 }
@@ -115,9 +123,10 @@ std::string describe(const Scenario& s) {
                        s.run.threads > 0 ? fmt::format("{}", s.run.threads) : "all");
     out += fmt::format("tank      {}\n", tank_text(s.tank));
     out += fmt::format("cargo     {}\n", cargo_text(s));
-    out += fmt::format("settling  {} s to {} s, damping boost {} 1/s, energy rate threshold {} 1/s\n",
-                       s.settling.min_time, s.settling.max_time, s.settling.damping_boost,
-                       s.settling.energy_rate_threshold);
+    out +=
+        fmt::format("settling  {} s to {} s, damping boost {} 1/s, energy rate threshold {} 1/s\n",
+                    s.settling.min_time, s.settling.max_time, s.settling.damping_boost,
+                    s.settling.energy_rate_threshold);
     if (s.motion) out += fmt::format("motion    {}\n", motion_text(*s.motion));
     if (s.has_vehicle) {
         std::string tables;

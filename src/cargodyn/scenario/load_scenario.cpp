@@ -54,10 +54,10 @@ void check_kind_keys(const TableReader& reader, const std::string& selector,
         if (k.kind == chosen) continue;
         for (const auto& key : k.keys) {
             if (contains(valid, key) || !reader.has(key)) continue;
-            reader.fail(key,
-                        fmt::format("a key valid for {} = \"{}\" ({})", selector, chosen,
-                                    joined(valid)),
-                        fmt::format("'{}', which belongs to {} = \"{}\"", key, selector, k.kind));
+            reader.fail(
+                key,
+                fmt::format("a key valid for {} = \"{}\" ({})", selector, chosen, joined(valid)),
+                fmt::format("'{}', which belongs to {} = \"{}\"", key, selector, k.kind));
         }
     }
 }
@@ -71,13 +71,14 @@ std::array<double, 3> required_vector3(TableReader& reader, const std::string& k
 }
 
 /// A path to a file that must exist; the message gives the path as resolved.
-std::filesystem::path existing_file(TableReader& reader, const std::string& key,
-                                    const char* what) {
+std::filesystem::path existing_file(TableReader& reader, const std::string& key, const char* what) {
     const std::filesystem::path p = reader.path(key);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(p, ec))
-        reader.fail(key, fmt::format("an existing {} (relative paths start at the scenario's folder)", what),
-                    fmt::format("\"{}\" (file not found)", p.string()));
+        reader.fail(
+            key,
+            fmt::format("an existing {} (relative paths start at the scenario's folder)", what),
+            fmt::format("\"{}\" (file not found)", p.string()));
     return p;
 }
 
@@ -86,8 +87,8 @@ TableReader required_table(TableReader& parent, const std::string& key, const ch
     std::optional<TableReader> t = parent.table(key);
     if (t) return *t;
     const std::string name = parent.name().empty() ? key : parent.name() + "." + key;
-    throw ScenarioError(fmt::format("{}: missing table [{}] ({})", parent.file().string(), name,
-                                    hint));
+    throw ScenarioError(
+        fmt::format("{}: missing table [{}] ({})", parent.file().string(), name, hint));
 }
 
 /// Interior length of one compartment along x [m], as geometry's tank builders make it.
@@ -99,9 +100,12 @@ double compartment_length(const TankConfig& tank) {
 double smallest_tank_dimension(const TankConfig& tank) {
     const double compartment = compartment_length(tank);
     switch (tank.shape) {
-        case TankShape::box: return std::min({compartment, tank.width, tank.height});
-        case TankShape::cylinder: return std::min(compartment, 2.0 * tank.radius);
-        case TankShape::stl: return 0.0;
+        case TankShape::box:
+            return std::min({compartment, tank.width, tank.height});
+        case TankShape::cylinder:
+            return std::min(compartment, 2.0 * tank.radius);
+        case TankShape::stl:
+            return 0.0;
     }
     return 0.0;
 }
@@ -109,9 +113,10 @@ double smallest_tank_dimension(const TankConfig& tank) {
 RunConfig read_run(TableReader r, const std::filesystem::path& file) {
     RunConfig run;
     run.name = r.string("name", file.stem().string());
-    const bool name_ok = !run.name.empty() && std::all_of(run.name.begin(), run.name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
-    });
+    const bool name_ok =
+        !run.name.empty() && std::all_of(run.name.begin(), run.name.end(), [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+        });
     if (!name_ok)
         r.fail("name", "a non-empty name of letters, digits, '_', '-' and '.'",
                fmt::format("\"{}\"", run.name));
@@ -155,11 +160,12 @@ TankConfig read_tank(TableReader r) {
             r.number("baffle_thickness", tank.baffle_thickness, Range::positive("m"));
         const double interior = compartment_length(tank);
         if (tank.compartments > 1 && !(tank.baffle_thickness < interior))
-            r.fail("baffle_thickness",
-                   fmt::format("less than the interior length of a compartment, {:.6g} m ((length - "
-                               "(compartments - 1) baffle_thickness) / compartments)",
-                               interior),
-                   fmt::format("{} m", tank.baffle_thickness));
+            r.fail(
+                "baffle_thickness",
+                fmt::format("less than the interior length of a compartment, {:.6g} m ((length - "
+                            "(compartments - 1) baffle_thickness) / compartments)",
+                            interior),
+                fmt::format("{} m", tank.baffle_thickness));
     }
 
     if (r.has("reference_point"))
@@ -202,8 +208,9 @@ GranularConfig read_granular(TableReader r, double smallest_dimension) {
     } else {
         g.law = ContactLawKind::linear_spring_dashpot;
         g.normal_stiffness = r.number("normal_stiffness", Range::positive("N/m"));
-        g.tangential_stiffness_ratio = r.number(
-            "tangential_stiffness_ratio", g.tangential_stiffness_ratio, {0.0, 1.0, true, false, ""});
+        g.tangential_stiffness_ratio =
+            r.number("tangential_stiffness_ratio", g.tangential_stiffness_ratio,
+                     {0.0, 1.0, true, false, ""});
     }
 
     // time stepping and neighbour search
@@ -229,12 +236,15 @@ CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
     if (cargo.fill_fraction && cargo.mass)
         r.fail("mass", "only one of 'cargo.fill_fraction' and 'cargo.mass'", "both");
     if (!cargo.fill_fraction && !cargo.mass)
-        r.fail_table("needs one of 'fill_fraction' (a number in (0, 1]) or 'mass' (a number "
-                     "> 0 [kg]), found neither");
+        r.fail_table(
+            "needs one of 'fill_fraction' (a number in (0, 1]) or 'mass' (a number "
+            "> 0 [kg]), found neither");
 
     cargo.jitter = r.number("jitter", cargo.jitter, {0.0, 0.5, false, true, ""});
     cargo.checkpoint = r.optional_path("checkpoint");
-    cargo.granular = read_granular(required_table(r, "granular", "particle radius, density and contact law"), smallest_tank_dimension(tank));
+    cargo.granular =
+        read_granular(required_table(r, "granular", "particle radius, density and contact law"),
+                      smallest_tank_dimension(tank));
     r.finish();
     return cargo;
 }
@@ -245,8 +255,8 @@ SettlingConfig read_settling(TableReader r) {
     s.energy_rate_threshold =
         r.number("energy_rate_threshold", s.energy_rate_threshold, Range::positive("1/s"));
     s.max_time = r.number("max_time", s.max_time, Range::positive("s"));
-    s.min_time = r.number("min_time", std::min(s.min_time, s.max_time),
-                          Range::closed(0.0, s.max_time, "s"));
+    s.min_time =
+        r.number("min_time", std::min(s.min_time, s.max_time), Range::closed(0.0, s.max_time, "s"));
     r.finish();
     return s;
 }
@@ -290,8 +300,8 @@ MotionConfig read_motion(TableReader r) {
 
 OutputConfig read_output(TableReader r) {
     OutputConfig o;
-    o.frames_per_second = r.number("frames_per_second", o.frames_per_second,
-                                   Range::non_negative("1/s"));
+    o.frames_per_second =
+        r.number("frames_per_second", o.frames_per_second, Range::non_negative("1/s"));
     o.samples_per_second =
         r.number("samples_per_second", o.samples_per_second, Range::positive("1/s"));
     o.figures = r.boolean("figures", o.figures);
@@ -307,10 +317,10 @@ void check_top_level(const toml::table& root, const std::filesystem::path& file)
     for (const auto& [k, node] : root) {
         const std::string key(k.str());
         if (contains(valid, key)) continue;
-        throw ScenarioError(fmt::format(
-            "{}:{}: unknown {} '{}' at top level: expected one of the tables {}", file.string(),
-            node.source().begin.line, node.is_table() ? "table" : "key", key,
-            joined(valid, "[", "]")));
+        throw ScenarioError(
+            fmt::format("{}:{}: unknown {} '{}' at top level: expected one of the tables {}",
+                        file.string(), node.source().begin.line, node.is_table() ? "table" : "key",
+                        key, joined(valid, "[", "]")));
     }
 }
 
@@ -326,7 +336,8 @@ Scenario load_scenario(const std::filesystem::path& file) {
     // the cargo side: tables every scenario has
     s.run = read_run(required_table(top, "run", "at least 'duration'"), file);
     s.tank = read_tank(required_table(top, "tank", "'shape' and its dimensions"));
-    s.cargo = read_cargo(required_table(top, "cargo", "'fill_fraction' or 'mass', and [cargo.granular]"), s.tank);
+    s.cargo = read_cargo(
+        required_table(top, "cargo", "'fill_fraction' or 'mass', and [cargo.granular]"), s.tank);
     if (auto t = top.table("settling")) s.settling = read_settling(*t);
     if (auto t = top.table("output")) s.output = read_output(*t);
 
@@ -350,9 +361,10 @@ Scenario load_scenario(const std::filesystem::path& file) {
     if (motion && s.has_vehicle)
         top.fail("motion", "either [motion] (cargo alone) or [vehicle] (coupled run)", "both");
     if (!motion && !s.has_vehicle)
-        throw ScenarioError(fmt::format("{}: missing table [motion] (a cargo-only run prescribes "
-                                        "the tank motion; a coupled run has [vehicle] instead)",
-                                        file.string()));
+        throw ScenarioError(
+            fmt::format("{}: missing table [motion] (a cargo-only run prescribes "
+                        "the tank motion; a coupled run has [vehicle] instead)",
+                        file.string()));
     if (motion) s.motion = read_motion(*motion);
     return s;
 }

@@ -1,7 +1,8 @@
 // CsvWriter: header with units in brackets, significant digits as asked, row checks.
 
-#include "cargodyn/core/error.hpp"
 #include "cargodyn/io/csv_writer.hpp"
+
+#include "cargodyn/core/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,8 @@ namespace {
 
 TEST(CsvWriter, HeaderNamesCarryUnitsInBrackets) {
     std::ostringstream out;
-    CsvWriter csv(out, {{"time", "s"}, {"force_tank_x", "N"}, {"torque_world_z", "N m"}, {"count", ""}});
+    CsvWriter csv(out,
+                  {{"time", "s"}, {"force_tank_x", "N"}, {"torque_world_z", "N m"}, {"count", ""}});
     EXPECT_EQ(out.str(), "time [s],force_tank_x [N],torque_world_z [N m],count\n");
 }
 
@@ -42,7 +44,8 @@ TEST(CsvWriter, SeventeenDigitsRoundTripExactly) {
 TEST(CsvWriter, NonFiniteValuesAreWrittenAsNanAndInf) {
     std::ostringstream out;
     CsvWriter csv(out, {{"a", ""}, {"b", ""}, {"c", ""}});
-    csv.write_row({std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+    csv.write_row({std::numeric_limits<double>::quiet_NaN(),
+                   std::numeric_limits<double>::infinity(),
                    -std::numeric_limits<double>::infinity()});
     EXPECT_EQ(out.str(), "a,b,c\nnan,inf,-inf\n");
 }

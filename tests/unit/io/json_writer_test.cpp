@@ -1,7 +1,8 @@
 // JsonValue: escaping per RFC 8259, nesting, insertion order, non-finite numbers as null.
 
-#include "cargodyn/core/error.hpp"
 #include "cargodyn/io/json_writer.hpp"
+
+#include "cargodyn/core/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +19,10 @@ TEST(JsonWriter, EscapesQuotesBackslashesAndControlCharacters) {
     EXPECT_EQ(json_quote("a\"b\\c"), "\"a\\\"b\\\\c\"");
     EXPECT_EQ(json_quote("line\nnext\ttab\r\b\f"), "\"line\\nnext\\ttab\\r\\b\\f\"");
     EXPECT_EQ(json_quote(std::string("\x01\x1f", 2)), "\"\\u0001\\u001f\"");
-    EXPECT_EQ(json_quote("gr\xc3\xb6\xc3\x9f" "e"), "\"gr\xc3\xb6\xc3\x9f" "e\"");  // UTF-8 kept
+    EXPECT_EQ(json_quote("gr\xc3\xb6\xc3\x9f"
+                         "e"),
+              "\"gr\xc3\xb6\xc3\x9f"
+              "e\"");  // UTF-8 kept
 }
 
 TEST(JsonWriter, NonFiniteNumbersBecomeNull) {

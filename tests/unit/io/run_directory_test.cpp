@@ -1,7 +1,8 @@
 // RunDirectory: results appear at the target only on commit(); without commit nothing is left.
 
-#include "cargodyn/core/error.hpp"
 #include "cargodyn/io/run_directory.hpp"
+
+#include "cargodyn/core/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 class RunDirectoryTest : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         root_ = fs::temp_directory_path() /
                 ("cargodyn_run_directory_test_" + std::to_string(::getpid()) + "_" +
@@ -50,7 +51,8 @@ TEST_F(RunDirectoryTest, CommitRenamesTheTemporaryFolderToTheTarget) {
     const fs::path target = root_ / "run1";
     {
         RunDirectory run(target);
-        EXPECT_EQ(run.temporary(), fs::path(target.string() + ".tmp-" + std::to_string(::getpid())));
+        EXPECT_EQ(run.temporary(),
+                  fs::path(target.string() + ".tmp-" + std::to_string(::getpid())));
         EXPECT_TRUE(fs::is_directory(run.temporary()));
         EXPECT_FALSE(fs::exists(target));
 

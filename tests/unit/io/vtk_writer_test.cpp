@@ -1,8 +1,9 @@
 // VTK writer: files parse back with the declared counts, tags balance, appended arrays hold the
 // bytes their headers promise, and values come back exactly (binary) or to 17 digits (ascii).
 
-#include "cargodyn/core/error.hpp"
 #include "cargodyn/io/vtk_writer.hpp"
+
+#include "cargodyn/core/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -66,8 +67,9 @@ ParsedVtp parse_vtp(const fs::path& file) {
     const std::size_t data_start =
         appended == std::string::npos ? 0 : bytes.find('_', appended) + 1;
 
-    const std::regex array("<DataArray type=\"(\\w+)\" Name=\"(\\w+)\"( NumberOfComponents=\"(\\d)\")? "
-                           "format=\"(\\w+)\"( offset=\"(\\d+)\")?(/?)>");
+    const std::regex array(
+        "<DataArray type=\"(\\w+)\" Name=\"(\\w+)\"( NumberOfComponents=\"(\\d)\")? "
+        "format=\"(\\w+)\"( offset=\"(\\d+)\")?(/?)>");
     for (auto it = std::sregex_iterator(out.xml.begin(), out.xml.end(), array);
          it != std::sregex_iterator(); ++it) {
         const auto& m = *it;
@@ -102,7 +104,7 @@ ParsedVtp parse_vtp(const fs::path& file) {
 }
 
 class VtkWriterTest : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
                ("cargodyn_vtk_test_" + std::to_string(::getpid()) + "_" +

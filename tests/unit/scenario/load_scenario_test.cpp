@@ -1,8 +1,9 @@
 // load_scenario: the shipped scenarios load, and each kind of mistake in a file gives a
 // ScenarioError that names the file, the line and the key (house-style B.8).
 
-#include "cargodyn/core/error.hpp"
 #include "cargodyn/scenario/load_scenario.hpp"
+
+#include "cargodyn/core/error.hpp"
 #include "cargodyn/scenario/table_reader.hpp"
 
 #include <gtest/gtest.h>
@@ -16,7 +17,8 @@
 namespace cargodyn::scenario {
 namespace {
 
-const std::filesystem::path scenarios_dir = std::filesystem::path(CARGODYN_SOURCE_DIR) / "scenarios";
+const std::filesystem::path scenarios_dir =
+    std::filesystem::path(CARGODYN_SOURCE_DIR) / "scenarios";
 
 /// A valid cargo-only scenario; tests replace one line of it to make it invalid.
 const std::string valid_text = R"([run]
@@ -43,7 +45,7 @@ kind = "rest"
 
 /// Scenario files written into a fresh temporary folder, removed at the end of the test.
 class ScenarioFiles : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = std::filesystem::temp_directory_path() /
                ("cargodyn_scenario_test_" + std::to_string(::getpid()) + "_" +
@@ -158,8 +160,9 @@ TEST_F(ScenarioFiles, NegativeRadiusIsOutOfRange) {
 }
 
 TEST_F(ScenarioFiles, MissingMeshFileNamesTheResolvedPath) {
-    const std::string m = error_for(edited("shape = \"box\"\nlength = 1.0\nwidth = 0.5\nheight = 0.5",
-                                           "shape = \"stl\"\nmesh = \"meshes/tank.stl\""));
+    const std::string m =
+        error_for(edited("shape = \"box\"\nlength = 1.0\nwidth = 0.5\nheight = 0.5",
+                         "shape = \"stl\"\nmesh = \"meshes/tank.stl\""));
     EXPECT_TRUE(mentions(m, "bad.toml:6"));
     EXPECT_TRUE(mentions(m, "'tank.mesh'"));
     EXPECT_TRUE(mentions(m, "file not found"));
@@ -193,7 +196,8 @@ TEST_F(ScenarioFiles, BadKeywordListsTheValidOnes) {
 }
 
 TEST_F(ScenarioFiles, FillFractionAndMassTogetherAreRejected) {
-    const std::string m = error_for(edited("fill_fraction = 0.5", "fill_fraction = 0.5\nmass = 10.0"));
+    const std::string m =
+        error_for(edited("fill_fraction = 0.5", "fill_fraction = 0.5\nmass = 10.0"));
     EXPECT_TRUE(mentions(m, "bad.toml:12"));
     EXPECT_TRUE(mentions(m, "'cargo.mass'"));
     EXPECT_TRUE(mentions(m, "only one of 'cargo.fill_fraction' and 'cargo.mass'"));
@@ -253,35 +257,39 @@ TEST_F(ScenarioFiles, CompartmentsOutsideOneToSixteenAreRejected) {
 }
 
 TEST_F(ScenarioFiles, BaffleThickerThanCompartmentIsRejected) {
-    const std::string m = error_for(
-        edited("height = 0.5", "height = 0.5\ncompartments = 4\nbaffle_thickness = 0.3"));
+    const std::string m =
+        error_for(edited("height = 0.5", "height = 0.5\ncompartments = 4\nbaffle_thickness = 0.3"));
     EXPECT_TRUE(mentions(m, "'tank.baffle_thickness'"));
     EXPECT_TRUE(mentions(m, "less than the interior length of a compartment, 0.025 m"));
 }
 
 TEST_F(ScenarioFiles, PoissonRatioOfOneHalfIsRejected) {
-    const std::string m = error_for(edited("young_modulus = 5e6", "young_modulus = 5e6\npoisson_ratio = 0.5"));
+    const std::string m =
+        error_for(edited("young_modulus = 5e6", "young_modulus = 5e6\npoisson_ratio = 0.5"));
     EXPECT_TRUE(mentions(m, "'cargo.granular.poisson_ratio'"));
     EXPECT_TRUE(mentions(m, "[0, 0.5)"));
 }
 
 TEST_F(ScenarioFiles, ZeroRestitutionIsRejected) {
-    const std::string m = error_for(edited("young_modulus = 5e6", "young_modulus = 5e6\nrestitution = 0"));
+    const std::string m =
+        error_for(edited("young_modulus = 5e6", "young_modulus = 5e6\nrestitution = 0"));
     EXPECT_TRUE(mentions(m, "'cargo.granular.restitution'"));
     EXPECT_TRUE(mentions(m, "(0, 1]"));
 }
 
 TEST_F(ScenarioFiles, MissingMotionTableFileIsRejected) {
-    const std::string m = error_for(edited("kind = \"rest\"", "kind = \"table\"\ntable = \"m.csv\""));
+    const std::string m =
+        error_for(edited("kind = \"rest\"", "kind = \"table\"\ntable = \"m.csv\""));
     EXPECT_TRUE(mentions(m, "bad.toml:21"));
     EXPECT_TRUE(mentions(m, "'motion.table'"));
     EXPECT_TRUE(mentions(m, "file not found"));
 }
 
 TEST_F(ScenarioFiles, RollAmplitudeIsConvertedToRadians) {
-    const std::filesystem::path file = write(
-        "roll.toml", edited("kind = \"rest\"", "kind = \"roll_sine\"\nroll_amplitude_deg = 90\n"
-                                               "frequency = 1"));
+    const std::filesystem::path file =
+        write("roll.toml", edited("kind = \"rest\"",
+                                  "kind = \"roll_sine\"\nroll_amplitude_deg = 90\n"
+                                  "frequency = 1"));
     const Scenario s = load_scenario(file);
     EXPECT_NEAR(s.motion->roll_amplitude, std::numbers::pi / 2.0, 1e-15);
 }
