@@ -273,6 +273,28 @@ bool MeshContactGrid::is_local_minimum(const Candidate& c, const Vec3& centre) c
     return true;
 }
 
+void MeshContactGrid::snap_to_face(Candidate& c, const Vec3& centre) const {
+    // an edge or vertex point at the foot of an incident face's normal is a tie on a flat
+    // wall: report the lowest such face, so a flat wall always carries a face contact
+    const Vec3 d = centre - c.point;
+    const double limit = angle_tolerance * d.norm();
+    const Triangle& T = triangles_[c.triangle];
+    const int local = local_index(c.local);
+    const bool edge = c.kind == FeatureKind::edge;
+    const std::uint32_t index = edge ? T.edge[local] : T.vertex[local];
+    const std::vector<std::uint32_t>& start = edge ? edge_start_ : vertex_start_;
+    const std::vector<std::uint32_t>& incident = edge ? edge_incident_ : vertex_incident_;
+    std::uint32_t best = UINT32_MAX;
+    for (std::uint32_t k = start[index]; k < start[index + 1]; ++k) {
+        const std::uint32_t t = incident[k] / 3;
+        if (t < best && d.cross(triangles_[t].normal).norm() <= limit) best = t;
+    }
+    if (best == UINT32_MAX) return;
+    c.kind = FeatureKind::face;
+    c.feature = best;
+    c.triangle = best;
+}
+
 int MeshContactGrid::find_contacts(const Vec3& centre, double radius, WallContact* out,
                                    int max_out) const {
     if (max_out <= 0 || !(radius > 0.0) || !centre.allFinite()) return 0;
@@ -307,7 +329,10 @@ int MeshContactGrid::find_contacts(const Vec3& centre, double radius, WallContac
             c.kind = FeatureKind::vertex;
             c.feature = face_count + edge_count + T.vertex[local_index(closest.feature)];
         }
-        if (c.kind != FeatureKind::face && !is_local_minimum(c, centre)) continue;
+        if (c.kind != FeatureKind::face) {
+            if (!is_local_minimum(c, centre)) continue;
+            if (c.distance > merge_distance_) snap_to_face(c, centre);
+        }
 
         // one contact per feature, and one per point (ties at shared edges), within a region
         bool merged = false;
@@ -379,12 +404,14 @@ int MeshContactGrid::find_contacts(const Vec3& centre, double radius, WallContac
                                     : vertex_pseudo_normal_[c.feature - face_count - edge_count];
             contact.normal = -pseudo;
             contact.overlap = radius - c.distance;
-        } else if (outside[s]) {
-            contact.normal = (c.point - centre) / c.distance;
-            contact.overlap = radius + c.distance;
         } else {
-            contact.normal = (centre - c.point) / c.distance;
-            contact.overlap = radius - c.distance;
+            // a face pushes along its inward normal on either side (exact, no round-off of a
+            // short distance); an edge or vertex along the line to the centre, flipped behind
+            const Vec3 towards_centre = (centre - c.point) / c.distance;
+            contact.normal = c.kind == FeatureKind::face ? Vec3(-triangles_[c.triangle].normal)
+                             : outside[s]                ? Vec3(-towards_centre)
+                                                         : towards_centre;
+            contact.overlap = outside[s] ? radius + c.distance : radius - c.distance;
         }
         int position = std::min(written, max_out);
         while (position > 0 && out[position - 1].overlap < contact.overlap) {

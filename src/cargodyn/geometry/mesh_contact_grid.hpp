@@ -22,8 +22,9 @@ namespace cargodyn::geometry {
 /// triangle's inward edge normals and edge directions), so on a flat wall made of many
 /// triangles only the face under the centre remains, in a concave box corner the three faces
 /// remain, and on a convex ridge the ridge edge remains. Edges and vertices shared by triangles
-/// have one id, and contacts whose points coincide (ties at an edge) are merged, preferring
-/// face, then edge, then vertex. Contacts come only from the sphere's home region: the
+/// have one id; an edge or vertex point straight below the centre along an incident face's
+/// normal (a tie on a flat wall) is reported as that face; contacts whose points coincide are
+/// merged, preferring face, then edge, then vertex. Contacts come only from the sphere's home region: the
 /// compartment whose surface has the centre inside (judged at that region's nearest contact
 /// with the feature's pseudo-normal), else the region of the nearest contact, so a sphere next
 /// to a baffle is not pushed by the neighbouring compartment's surface.
@@ -66,6 +67,7 @@ private:
     void build_topology(const TriangleMesh& mesh);
     void build_grid(const TriangleMesh& mesh);
     bool is_local_minimum(const Candidate& c, const Vec3& centre) const;
+    void snap_to_face(Candidate& c, const Vec3& centre) const;
     std::int64_t find_cell(const Vec3& p) const;
 
     double max_radius_;
