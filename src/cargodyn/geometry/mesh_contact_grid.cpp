@@ -276,12 +276,15 @@ bool MeshContactGrid::is_local_minimum(const Candidate& c, const Vec3& centre) c
 void MeshContactGrid::snap_to_face(Candidate& c, const Vec3& centre) const {
     // an edge or vertex point at the foot of an incident face's normal is a tie on a flat
     // wall: report the lowest such face, so a flat wall always carries a face contact
-    const Vec3 d = centre - c.point;
-    const double limit = angle_tolerance * d.norm();
     const Triangle& T = triangles_[c.triangle];
     const int local = local_index(c.local);
     const bool edge = c.kind == FeatureKind::edge;
     const std::uint32_t index = edge ? T.edge[local] : T.vertex[local];
+    // a centre on the wall has no direction of its own: use the feature's pseudo-normal
+    const Vec3 d = c.distance > merge_distance_
+                       ? Vec3(centre - c.point)
+                       : Vec3(edge ? edge_pseudo_normal_[index] : vertex_pseudo_normal_[index]);
+    const double limit = angle_tolerance * d.norm();
     const std::vector<std::uint32_t>& start = edge ? edge_start_ : vertex_start_;
     const std::vector<std::uint32_t>& incident = edge ? edge_incident_ : vertex_incident_;
     std::uint32_t best = UINT32_MAX;
@@ -331,7 +334,7 @@ int MeshContactGrid::find_contacts(const Vec3& centre, double radius, WallContac
         }
         if (c.kind != FeatureKind::face) {
             if (!is_local_minimum(c, centre)) continue;
-            if (c.distance > merge_distance_) snap_to_face(c, centre);
+            snap_to_face(c, centre);
         }
 
         // one contact per feature, and one per point (ties at shared edges), within a region
