@@ -76,4 +76,7 @@ add_subdirectory(tests)
 add_subdirectory(bench)
 
 # The vehicle side (MuJoCo truck, tyres, driver, manoeuvres): its libraries and tests.
-include(${PROJECT_SOURCE_DIR}/cmake/vehicle.cmake OPTIONAL)
+option(CARGODYN_VEHICLE "build the vehicle side" ON)
+if(CARGODYN_VEHICLE)
+  include(${PROJECT_SOURCE_DIR}/cmake/vehicle.cmake OPTIONAL)
+endif()

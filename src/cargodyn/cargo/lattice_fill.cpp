@@ -2,6 +2,7 @@
 
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/geometry/mesh_contact_grid.hpp"
+#include "cargodyn/geometry/point_in_mesh.hpp"
 
 #include <fmt/core.h>
 
@@ -21,18 +22,31 @@ std::vector<Vec3> lattice_sites(const geometry::TriangleMesh& part, const FillSp
     Vec3 lo = Vec3::Constant(1e300), hi = -lo;
     for (const auto& t : part.triangles)
         for (auto k : t) lo = lo.cwiseMin(part.vertices[k]), hi = hi.cwiseMax(part.vertices[k]);
-    const geometry::MeshContactGrid walls(part, spec.radius);
+    const geometry::MeshContactGrid walls(part, spec.radius * (1.0 + spec.gap));
+    const geometry::PointInMesh interior(part);
     const double clearance = spec.radius * (1.0 + spec.gap);
     const Vec3 basis[4] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+    // anchor a lattice point on the compartment's centroid in x and y: FCC is mirror-symmetric
+    // about any lattice point, so a symmetric compartment gets a symmetric fill (no spurious
+    // moment about the tank centre)
+    const Vec3 centre = geometry::volume_centroid(part);
+    const Vec3 origin(centre.x(), centre.y(), lo.z() + clearance);
+    const auto cells = [&](double from, double to) {
+        return static_cast<int>(std::ceil((to - from) / a)) + 1;
+    };
+    const int ix0 = -cells(lo.x(), origin.x()), ix1 = cells(origin.x(), hi.x());
+    const int iy0 = -cells(lo.y(), origin.y()), iy1 = cells(origin.y(), hi.y());
+    const int iz1 = cells(origin.z(), hi.z());
     std::vector<Vec3> sites;
-    const Vec3 start = lo + Vec3::Constant(clearance);
-    for (double z = start.z(); z <= hi.z(); z += a)
-        for (double y = start.y(); y <= hi.y(); y += a)
-            for (double x = start.x(); x <= hi.x(); x += a)
+    for (int k = 0; k <= iz1; ++k)
+        for (int j = iy0; j <= iy1; ++j)
+            for (int i = ix0; i <= ix1; ++i)
                 for (const Vec3& b : basis) {
-                    const Vec3 p = Vec3(x, y, z) + a * b;
-                    if ((p.array() > hi.array() - clearance).any()) continue;
-                    if (!geometry::is_inside(part, p)) continue;
+                    const Vec3 p = origin + a * (Vec3(i, j, k) + b);
+                    if ((p.array() < lo.array() + clearance).any() ||
+                        (p.array() > hi.array() - clearance).any())
+                        continue;
+                    if (!interior.contains(p)) continue;
                     geometry::WallContact c[8];
                     if (walls.find_contacts(p, clearance, c, 8) > 0) continue;
                     sites.push_back(p);

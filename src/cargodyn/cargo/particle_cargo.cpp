@@ -35,6 +35,13 @@ Wrench ParticleCargo::advance(double t_end, const MotionFunction& motion, double
     return {sum.force / static_cast<double>(n), sum.torque / static_cast<double>(n)};
 }
 
+void ParticleCargo::restore(double time, std::span<const Vec3> positions_at_build,
+                            const std::vector<dem::PairHistoryEntry>& history) {
+    dem_.restore(set_, positions_at_build, history);
+    time_ = time;
+    primed_ = true;
+}
+
 SettlingResult settle(ParticleCargo& cargo, const SettlingParams& params,
                       const std::function<void(double)>& on_sample) {
     const auto at_rest = [](double) { return TankMotion{}; };

@@ -38,6 +38,11 @@ public:
     const geometry::TriangleMesh& tank() const { return tank_; }
     const Vec3& gravity_world() const { return gravity_world_; }
 
+    /// Continue from a checkpoint: the particle set already holds the saved state (forces
+    /// included); this restores the clock and the contact history (see dem::DemStep::restore).
+    void restore(double time, std::span<const Vec3> positions_at_build,
+                 const std::vector<dem::PairHistoryEntry>& history);
+
 private:
     geometry::TriangleMesh tank_;
     particles::ParticleSet set_;

@@ -1,0 +1,150 @@
+#include "cargo_setup.hpp"
+
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/core/progress.hpp"
+#include "cargodyn/geometry/stl.hpp"
+#include "cargodyn/geometry/tank_builders.hpp"
+#include "cargodyn/io/checkpoint.hpp"
+
+#include <fmt/core.h>
+
+namespace cargodyn::app {
+
+using scenario::Scenario;
+
+geometry::TriangleMesh make_tank(const Scenario& s) {
+    const auto& t = s.tank;
+    geometry::TriangleMesh mesh;
+    std::string name;
+    switch (t.shape) {
+        case scenario::TankShape::box:
+            mesh = geometry::make_box_tank(t.length, t.width, t.height, t.compartments, t.baffle_thickness);
+            name = "box tank";
+            break;
+        case scenario::TankShape::cylinder:
+            mesh = geometry::make_cylinder_tank(t.radius, t.length, t.compartments, t.baffle_thickness, t.segments);
+            name = "cylinder tank";
+            break;
+        case scenario::TankShape::stl:
+            mesh = geometry::read_stl(t.mesh);
+            name = t.mesh.string();
+            break;
+    }
+    geometry::check_closed_and_oriented(mesh, name);
+    // builders centre the tank on the origin; an STL's default reference is its volume centroid
+    Vec3 reference = Vec3::Zero();
+    if (t.reference_point)
+        reference = Vec3((*t.reference_point)[0], (*t.reference_point)[1], (*t.reference_point)[2]);
+    else if (t.shape == scenario::TankShape::stl)
+        reference = geometry::volume_centroid(mesh);
+    geometry::translate(mesh, -reference);
+    return mesh;
+}
+
+dem::DemConfig make_dem_config(const scenario::GranularConfig& g) {
+    dem::Material m;
+    m.density = g.density;
+    m.young_modulus = g.young_modulus;
+    m.poisson_ratio = g.poisson_ratio;
+    m.normal_stiffness = g.normal_stiffness;
+    m.tangential_stiffness_ratio = g.tangential_stiffness_ratio;
+    m.restitution = g.restitution;
+    m.friction = g.friction;
+    m.wall_friction = g.wall_friction;
+    m.rolling_friction = g.rolling_friction;
+    dem::DemConfig c;
+    c.materials = {m};
+    c.law = g.law == scenario::ContactLawKind::linear_spring_dashpot
+                ? dem::LinearSpringDashpot::keyword
+                : dem::HertzMindlin::keyword;
+    c.skin = g.skin;
+    return c;
+}
+
+cargo::FillSpec make_fill(const Scenario& s) {
+    cargo::FillSpec f;
+    f.radius = s.cargo.granular.radius;
+    f.density = s.cargo.granular.density;
+    f.fill_fraction = s.cargo.fill_fraction;
+    f.mass = s.cargo.mass;
+    f.jitter = s.cargo.jitter;
+    f.seed = s.run.seed;
+    return f;
+}
+
+double time_step(const Scenario& s) {
+    const auto& g = s.cargo.granular;
+    if (g.time_step) return *g.time_step;
+    return dem::stable_time_step(make_dem_config(g), g.radius, g.time_step_safety);
+}
+
+std::unique_ptr<cargo::PrescribedMotion> make_motion(const scenario::MotionConfig& m) {
+    const auto vec = [](const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); };
+    switch (m.kind) {
+        case scenario::MotionKind::rest: return cargo::make_rest_motion();
+        case scenario::MotionKind::constant_acceleration:
+            return cargo::make_constant_acceleration(vec(m.acceleration), m.ramp_time, vec(m.initial_velocity));
+        case scenario::MotionKind::sine: return cargo::make_sine_motion(vec(m.amplitude), m.frequency);
+        case scenario::MotionKind::roll_sine:
+            return cargo::make_roll_sine(m.roll_amplitude, m.frequency, vec(m.roll_axis_point));
+        case scenario::MotionKind::table: return cargo::make_table_motion(m.table);
+    }
+    return cargo::make_rest_motion();
+}
+
+cargo::SettlingParams make_settling(const scenario::SettlingConfig& s) {
+    cargo::SettlingParams p;
+    p.damping_rate = s.damping_boost;
+    p.energy_rate_threshold = s.energy_rate_threshold;
+    p.max_time = s.max_time;
+    p.min_time = s.min_time;
+    return p;
+}
+
+std::string fingerprint(const Scenario& s) {
+    const auto& t = s.tank;
+    const auto& g = s.cargo.granular;
+    return fmt::format(
+        "tank shape={} l={} w={} h={} r={} n={} baffle={} seg={} mesh={}; cargo fill={} mass={} "
+        "jitter={} seed={}; granular r={} rho={} law={} e={} mu={} muw={} mur={} E={} nu={} "
+        "kn={} kt/kn={} dt={}; settling c={} thr={} tmax={} tmin={}",
+        static_cast<int>(t.shape), t.length, t.width, t.height, t.radius, t.compartments,
+        t.baffle_thickness, t.segments, t.mesh.string(), s.cargo.fill_fraction.value_or(-1),
+        s.cargo.mass.value_or(-1), s.cargo.jitter, s.run.seed, g.radius, g.density,
+        static_cast<int>(g.law), g.restitution, g.friction, g.wall_friction, g.rolling_friction,
+        g.young_modulus, g.poisson_ratio, g.normal_stiffness, g.tangential_stiffness_ratio,
+        time_step(s), s.settling.damping_boost, s.settling.energy_rate_threshold,
+        s.settling.max_time, s.settling.min_time);
+}
+
+SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
+    const auto tank = make_tank(s);
+    const auto config = make_dem_config(s.cargo.granular);
+    const double dt = time_step(s);
+    SettledCargo out;
+    if (s.cargo.checkpoint) {
+        auto checkpoint = io::read_checkpoint(*s.cargo.checkpoint);
+        auto set = checkpoint.particles;
+        out.cargo = std::make_unique<cargo::ParticleCargo>(tank, std::move(set), config, dt);
+        io::restore_checkpoint(*out.cargo, std::move(checkpoint));
+        out.cargo->set_time(0.0);
+        out.from_checkpoint = true;
+        out.settling.converged = true;
+        return out;
+    }
+    auto set = cargo::fill_lattice(tank, make_fill(s));
+    out.cargo = std::make_unique<cargo::ParticleCargo>(tank, std::move(set), config, dt);
+    const auto params = make_settling(s.settling);
+    Progress progress(fmt::format("settling {} particles", out.cargo->particles().size()),
+                      params.max_time, quiet);
+    out.settling = cargo::settle(*out.cargo, params, [&](double t) { progress.update(t); });
+    progress.finish();
+    if (!out.settling.converged && !quiet)
+        fmt::print(stderr,
+                   "cargodyn: warning: settling reached max_time = {} s before the kinetic "
+                   "energy rate fell below {} (now {:.3g}); the state is used as it is\n",
+                   params.max_time, params.energy_rate_threshold, out.settling.energy_rate);
+    return out;
+}
+
+}  // namespace cargodyn::app

@@ -1,0 +1,34 @@
+// From scenario structs to the objects the cargo side runs with: tank mesh, DEM configuration,
+// fill, time step, prescribed motion. The glue between scenario/ and cargo/.
+#pragma once
+
+#include "cargodyn/cargo/lattice_fill.hpp"
+#include "cargodyn/cargo/particle_cargo.hpp"
+#include "cargodyn/cargo/prescribed_motion.hpp"
+#include "cargodyn/scenario/scenario.hpp"
+
+#include <memory>
+#include <string>
+
+namespace cargodyn::app {
+
+/// The tank mesh in the tank frame: the reference point (centre of gravity) is the origin.
+geometry::TriangleMesh make_tank(const scenario::Scenario& s);
+dem::DemConfig make_dem_config(const scenario::GranularConfig& g);
+cargo::FillSpec make_fill(const scenario::Scenario& s);
+/// The DEM step [s]: the scenario's, or derived from the stiffness and the smallest particle.
+double time_step(const scenario::Scenario& s);
+std::unique_ptr<cargo::PrescribedMotion> make_motion(const scenario::MotionConfig& m);
+cargo::SettlingParams make_settling(const scenario::SettlingConfig& s);
+/// Identifies a settled state: everything that went into filling and settling it.
+std::string fingerprint(const scenario::Scenario& s);
+
+/// A settled cargo: from the scenario's checkpoint, or filled and settled now.
+struct SettledCargo {
+    std::unique_ptr<cargo::ParticleCargo> cargo;
+    cargo::SettlingResult settling;  ///< time 0 and converged when loaded from a checkpoint
+    bool from_checkpoint = false;
+};
+SettledCargo make_settled_cargo(const scenario::Scenario& s, bool quiet);
+
+}  // namespace cargodyn::app

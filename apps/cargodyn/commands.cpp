@@ -1,0 +1,101 @@
+// The subcommands: check, settle, run, report.
+#include "cargo_run.hpp"
+#include "cargo_setup.hpp"
+#include "commands.hpp"
+
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/scenario/describe.hpp"
+#include "cargodyn/scenario/load_scenario.hpp"
+
+#include <fmt/core.h>
+#include <omp.h>
+
+namespace cargodyn::app {
+
+namespace {
+
+scenario::Scenario load(const std::filesystem::path& file, const CommonOptions& options) {
+    auto s = scenario::load_scenario(file);
+    if (options.threads > 0) s.run.threads = options.threads;
+    if (s.run.threads > 0) omp_set_num_threads(s.run.threads);
+    s.run.threads = omp_get_max_threads();
+    return s;
+}
+
+void require_cargo_run(const scenario::Scenario& s) {
+    if (s.has_vehicle)
+        throw ScenarioError(fmt::format(
+            "{}: coupled vehicle runs ([vehicle] + [manoeuvre]) are not available in this build",
+            s.file.string()));
+}
+
+/// Run `body` in a fresh run directory; on a simulation failure keep the folder as .failed.
+template <class Body>
+void in_run_directory(const std::filesystem::path& out, Body&& body) {
+    io::RunDirectory dir(out);
+    try {
+        body(dir);
+    } catch (const SimulationError& e) {
+        const auto kept = keep_failed_run(dir, e.what());
+        throw SimulationError(fmt::format("{}\n  the partial run is kept in {} (error.txt, "
+                                          "settled.ckpt)",
+                                          e.what(), kept.string()));
+    }
+    dir.commit();
+}
+
+}  // namespace
+
+int check(const std::filesystem::path& file, const CommonOptions& options) {
+    const auto s = load(file, options);
+    if (!s.has_vehicle) {
+        make_tank(s);  // the mesh must be closed and oriented
+        (void)time_step(s);
+    }
+    fmt::print("{}: ok\n{}\n", file.string(), scenario::describe(s));
+    return 0;
+}
+
+int settle(const std::filesystem::path& file, const std::filesystem::path& out,
+           const CommonOptions& options) {
+    const auto s = load(file, options);
+    require_cargo_run(s);
+    in_run_directory(out, [&](io::RunDirectory& dir) {
+        auto settled = make_settled_cargo(s, options.quiet);
+        write_settled_state(s, settled, dir);
+    });
+    if (!options.quiet) fmt::print("settled state written to {}/settled.ckpt\n", out.string());
+    return 0;
+}
+
+int run(const std::filesystem::path& file, const std::filesystem::path& out,
+        const CommonOptions& options) {
+    const auto s = load(file, options);
+    require_cargo_run(s);
+    RunReport report;
+    in_run_directory(out, [&](io::RunDirectory& dir) {
+        auto settled = make_settled_cargo(s, options.quiet);
+        write_settled_state(s, settled, dir);
+        report = run_prescribed_motion(s, settled, dir, options.quiet);
+        if (s.output.figures && !draw_figures(dir.temporary(), options.quiet))
+            fmt::print(stderr, "cargodyn: warning: the figures could not be drawn (see "
+                               "tools/plot_cargo.py); the results are complete\n");
+    });
+    if (!options.quiet)
+        fmt::print("{} steps in {:.1f} s ({:.3f} us per particle-step); results in {}\n",
+                   report.steps, report.wall_seconds, report.microseconds_per_particle_step,
+                   out.string());
+    return 0;
+}
+
+int report(const std::vector<std::filesystem::path>& run_dirs, const CommonOptions& options) {
+    int failures = 0;
+    for (const auto& d : run_dirs) {
+        if (!std::filesystem::exists(d / "timeseries.csv"))
+            throw IoError(fmt::format("{}: not a run directory (no timeseries.csv)", d.string()));
+        if (!draw_figures(d, options.quiet)) ++failures;
+    }
+    return failures == 0 ? 0 : 1;
+}
+
+}  // namespace cargodyn::app

@@ -1,0 +1,83 @@
+// A granular cargo filled from a lattice and settled in a closed box: the static wrench on the
+// tank, the steady wrench under constant deceleration, and reproducibility across thread counts.
+// References: statics (the walls carry the weight, W = m g, and a symmetric fill gives no net
+// horizontal force or moment); d'Alembert for a cargo at rest in a decelerating tank,
+// F = m (g - a). Tolerances from issue 2: 0.5 % of W (W L for torques), 2 % for m a.
+#include "cargodyn/cargo/lattice_fill.hpp"
+#include "cargodyn/cargo/prescribed_motion.hpp"
+#include "support/dem_scene.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+namespace cargodyn {
+namespace {
+
+constexpr double length = 0.2, width = 0.1, height = 0.1;
+
+cargo::ParticleCargo settled_box(int threads = 0) {
+    if (threads > 0) omp_set_num_threads(threads);
+    dem::Material m;  // the benchmark material: E = 5 MPa, nu 0.3, e 0.5, mu 0.5
+    const auto tank = geometry::make_box_tank(length, width, height, 1, 0.0);
+    cargo::FillSpec fill;
+    fill.radius = 0.005;
+    fill.density = m.density;
+    fill.fill_fraction = 0.5;
+    auto set = cargo::fill_lattice(tank, fill);
+    auto config = test::config_for(m, "hertz_mindlin");
+    const double dt = dem::stable_time_step(config, fill.radius, 0.1);
+    cargo::ParticleCargo cargo(tank, std::move(set), config, dt);
+    cargo::SettlingParams params;
+    params.max_time = 1.0;
+    const auto result = cargo::settle(cargo, params);
+    EXPECT_TRUE(result.converged) << "settling did not converge in " << result.time << " s";
+    return cargo;
+}
+
+/// One settled bed shared by the tests that only read it (copied, so each test starts alike).
+const cargo::ParticleCargo& shared_bed() {
+    static const cargo::ParticleCargo bed = settled_box();
+    return bed;
+}
+
+TEST(SettledCargo, WrenchAtRestIsTheWeight) {
+    auto cargo = shared_bed();
+    const double weight = particles::total_mass(cargo.particles()) * standard_gravity;
+    ASSERT_GT(cargo.particles().size(), 500u);
+    // average over 0.1 s at rest
+    const Wrench w = cargo.advance(0.1, test::at_rest);
+    EXPECT_NEAR(w.force.z(), -weight, 0.005 * weight);
+    EXPECT_NEAR(w.force.x(), 0.0, 0.005 * weight);
+    EXPECT_NEAR(w.force.y(), 0.0, 0.005 * weight);
+    EXPECT_NEAR(w.torque.x(), 0.0, 0.005 * weight * length);
+    EXPECT_NEAR(w.torque.y(), 0.0, 0.005 * weight * length);
+    EXPECT_NEAR(w.torque.z(), 0.0, 0.005 * weight * length);
+    EXPECT_LT(cargo.dem().max_overlap(), 0.05 * 0.005) << "overlap below 5 % of the radius";
+}
+
+TEST(SettledCargo, ConstantDecelerationGivesMassTimesDeceleration) {
+    auto cargo = shared_bed();
+    const double mass = particles::total_mass(cargo.particles());
+    const double a = 3.0;  // below mu g, the bed shifts and then rides with the tank
+    auto braking = cargo::make_constant_acceleration(Vec3(-a, 0, 0), 0.05, Vec3(10, 0, 0));
+    const auto motion = [&](double t) { return braking->at(t); };
+    cargo.advance(0.4, motion);  // transient: the bed shifts forward and settles
+    const Wrench w = cargo.advance(0.6, motion);
+    EXPECT_NEAR(w.force.x(), mass * a, 0.02 * mass * a);
+    EXPECT_NEAR(w.force.z(), -mass * standard_gravity, 0.02 * mass * standard_gravity);
+}
+
+TEST(SettledCargo, ThreadCountChangesNothing) {
+    const int available = omp_get_max_threads();
+    auto one = settled_box(1);
+    auto two = settled_box(2);
+    omp_set_num_threads(available);
+    ASSERT_EQ(one.particles().size(), two.particles().size());
+    // fixed summation order: identical bits, which is stronger than "within round-off"
+    for (std::size_t i = 0; i < one.particles().size(); ++i)
+        ASSERT_EQ(one.particles().x[i], two.particles().x[i]) << "particle " << i;
+    EXPECT_EQ(one.wrench().force, two.wrench().force);
+}
+
+}  // namespace
+}  // namespace cargodyn
