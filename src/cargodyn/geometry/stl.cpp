@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -310,7 +312,12 @@ TriangleMesh read_stl(const std::filesystem::path& path) {
         // a binary header may start with "solid": trust the size before reporting ASCII errors
         const bool binary_size =
             data.size() >= 84 && data.size() == 84 + 50ull * read_le<std::uint32_t>(data.data() + 80);
-        if (!binary_size) throw IoError(*ascii_error);
+        // control bytes mean binary (so a truncated binary gets the binary diagnosis)
+        const bool has_control_bytes = std::any_of(data.begin(), data.end(), [](char ch) {
+            const auto u = static_cast<unsigned char>(ch);
+            return u < 32 && !std::isspace(u);
+        });
+        if (!binary_size && !has_control_bytes) throw IoError(*ascii_error);
     }
     return weld(parse_binary(data, file), binary_weld_tolerance);
 }

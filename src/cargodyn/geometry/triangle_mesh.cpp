@@ -17,11 +17,9 @@ std::string format_point(const Vec3& p) { return fmt::format("({:.9g}, {:.9g}, {
 
 /// Uses of one undirected edge within one region.
 struct EdgeUse {
-    std::uint32_t first;   ///< smaller vertex index
-    std::uint32_t second;  ///< larger vertex index
-    int forward = 0;       ///< triangles that traverse it first -> second
-    int backward = 0;      ///< triangles that traverse it second -> first
-    std::uint32_t some_triangle = 0;
+    int forward = 0;   ///< triangles that traverse it from the smaller to the larger index
+    int backward = 0;  ///< triangles that traverse it the other way
+    std::uint32_t users[2] = {0, 0};  ///< the first two triangles that use it
 };
 
 std::uint64_t edge_key(std::uint32_t i, std::uint32_t j) {
@@ -80,36 +78,44 @@ void check_edges(const TriangleMesh& mesh, const std::string& name, int region) 
             const std::uint32_t i = tri[k];
             const std::uint32_t j = tri[(k + 1) % 3];
             EdgeUse& use = edges[edge_key(i, j)];
-            use.first = std::min(i, j);
-            use.second = std::max(i, j);
-            use.some_triangle = static_cast<std::uint32_t>(t);
+            const int count = use.forward + use.backward;
+            if (count < 2) use.users[count] = static_cast<std::uint32_t>(t);
             (i < j ? use.forward : use.backward) += 1;
         }
     }
 
-    // closed first: an open or non-manifold edge also spoils the orientation count
-    for (const auto& [key, use] : edges) {
-        const int count = use.forward + use.backward;
-        if (count != 2)
-            throw GeometryError(fmt::format(
-                "mesh '{}' is not closed ({}): edge from vertex {} {} to vertex {} {} is used by "
-                "{} triangle(s) (e.g. triangle {}), a closed surface needs exactly 2",
-                name, region_label(mesh, region), use.first, format_point(mesh.vertices[use.first]),
-                use.second, format_point(mesh.vertices[use.second]), count, use.some_triangle));
-    }
-    for (const auto& [key, use] : edges) {
-        if (use.forward != 1) {
-            const bool forward_twice = use.forward == 2;
-            const std::uint32_t from = forward_twice ? use.first : use.second;
-            const std::uint32_t to = forward_twice ? use.second : use.first;
-            throw GeometryError(fmt::format(
-                "mesh '{}' is not consistently oriented ({}): edge from vertex {} {} to vertex {} "
-                "{} is used twice in the same direction (e.g. by triangle {}); a flipped "
-                "triangle is next to it",
-                name, region_label(mesh, region), from, format_point(mesh.vertices[from]), to,
-                format_point(mesh.vertices[to]), use.some_triangle));
+    // report the first offending edge in triangle order, closure before orientation (an open
+    // or non-manifold edge also spoils the orientation count)
+    auto for_each_edge = [&](auto&& check) {
+        for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+            if (region_of(mesh, t) != region) continue;
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t i = mesh.triangles[t][k];
+                const std::uint32_t j = mesh.triangles[t][(k + 1) % 3];
+                check(i, j, edges.at(edge_key(i, j)));
+            }
         }
-    }
+    };
+    for_each_edge([&](std::uint32_t i, std::uint32_t j, const EdgeUse& use) {
+        const int count = use.forward + use.backward;
+        if (count == 2) return;
+        const std::string users =
+            count == 1 ? fmt::format("triangle {}", use.users[0])
+                       : fmt::format("triangles {}, {}, ...", use.users[0], use.users[1]);
+        throw GeometryError(fmt::format(
+            "mesh '{}' is not closed ({}): edge from vertex {} {} to vertex {} {} is used by {} "
+            "triangle(s) ({}), a closed surface needs exactly 2",
+            name, region_label(mesh, region), i, format_point(mesh.vertices[i]), j,
+            format_point(mesh.vertices[j]), count, users));
+    });
+    for_each_edge([&](std::uint32_t i, std::uint32_t j, const EdgeUse& use) {
+        if (use.forward == 1) return;
+        throw GeometryError(fmt::format(
+            "mesh '{}' is not consistently oriented ({}): edge from vertex {} {} to vertex {} {} "
+            "is used twice in the same direction, by triangles {} and {}; one of them is flipped",
+            name, region_label(mesh, region), i, format_point(mesh.vertices[i]), j,
+            format_point(mesh.vertices[j]), use.users[0], use.users[1]));
+    });
 }
 
 double region_volume(const TriangleMesh& mesh, int region, const Vec3& origin) {

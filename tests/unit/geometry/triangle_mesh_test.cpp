@@ -2,6 +2,7 @@
 // Reference: divergence theorem (volume of a unit box = 1, centroid at its centre).
 #include "cargodyn/geometry/triangle_mesh.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <utility>
@@ -38,14 +39,21 @@ TEST(TriangleMesh, AcceptsAClosedOutwardBox) {
 
 TEST(TriangleMesh, RejectsABoxWithOneTriangleRemoved) {
     TriangleMesh box = make_box_tank(2.0, 1.0, 1.0, 1, 0.0);
+    const auto removed = box.triangles[5];
     box.triangles.erase(box.triangles.begin() + 5);
     box.region.erase(box.region.begin() + 5);
     const std::string message = check_message(box);
     EXPECT_NE(message.find("not closed"), std::string::npos) << message;
     EXPECT_NE(message.find("used by 1 triangle"), std::string::npos) << message;
-    // the edge is named with the coordinates of its two vertices
-    EXPECT_NE(message.find("(1, "), std::string::npos) << message;
     EXPECT_NE(message.find("test_box"), std::string::npos) << message;
+    // the edge is one of the removed triangle's, named with its two vertices' coordinates
+    int named = 0;
+    for (auto v : removed) {
+        const Vec3& p = box.vertices[v];
+        named += message.find(fmt::format("vertex {} ({}, {}, {})", v, p.x(), p.y(), p.z())) !=
+                 std::string::npos;
+    }
+    EXPECT_EQ(named, 2) << message;
 }
 
 TEST(TriangleMesh, RejectsABoxWithOneTriangleFlipped) {
@@ -54,6 +62,7 @@ TEST(TriangleMesh, RejectsABoxWithOneTriangleFlipped) {
     const std::string message = check_message(box);
     EXPECT_NE(message.find("not consistently oriented"), std::string::npos) << message;
     EXPECT_NE(message.find("same direction"), std::string::npos) << message;
+    EXPECT_NE(message.find(" and 7;"), std::string::npos) << message;  // names the flipped one
 }
 
 TEST(TriangleMesh, RejectsAnInsideOutBox) {
