@@ -1,0 +1,47 @@
+# The vehicle subsystem: MuJoCo truck, tyres, brakes, driver, manoeuvres (issue 3), its scenario
+# tables, tests and benchmark. Included from the top-level CMakeLists.txt.
+
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+
+# vehicle core: depends on cargodyn_core and MuJoCo only (no particle code)
+file(GLOB vehicle_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cargodyn/vehicle/*.cpp)
+add_library(cargodyn_vehicle STATIC ${vehicle_sources})
+target_include_directories(cargodyn_vehicle PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(cargodyn_vehicle SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(cargodyn_vehicle PUBLIC cargodyn_core ${MUJOCO_LIBRARY})
+
+# vehicle TOML tables and the vehicle run (timeseries.csv, summary.json, figures)
+file(GLOB vehicle_scenario_sources CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/cargodyn/scenario/vehicle_*.cpp)
+add_library(cargodyn_vehicle_scenario STATIC ${vehicle_scenario_sources})
+target_include_directories(cargodyn_vehicle_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(cargodyn_vehicle_scenario PUBLIC cargodyn_toml cargodyn_vehicle)
+target_compile_definitions(cargodyn_vehicle_scenario PRIVATE
+  CARGODYN_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+
+# a small driver to run one vehicle scenario end to end until `cargodyn run` knows vehicles
+add_executable(cargodyn_vehicle_run ${PROJECT_SOURCE_DIR}/tests/validation/vehicle/vehicle_run_main.cpp)
+target_link_libraries(cargodyn_vehicle_run PRIVATE cargodyn_vehicle_scenario)
+
+include(GoogleTest)
+function(cargodyn_vehicle_tests target folder label)
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${folder}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${target} ${sources})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${target} PRIVATE cargodyn_vehicle_scenario GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE CARGODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+cargodyn_vehicle_tests(test_unit_vehicle unit/vehicle unit)
+cargodyn_vehicle_tests(test_validation_vehicle validation/vehicle validation)
+
+# benchmark: vehicle alone, simulated seconds per wall-clock second
+if(EXISTS ${PROJECT_SOURCE_DIR}/bench/vehicle/vehicle_speed.cpp)
+  add_executable(vehicle_speed_benchmark ${PROJECT_SOURCE_DIR}/bench/vehicle/vehicle_speed.cpp)
+  target_link_libraries(vehicle_speed_benchmark PRIVATE cargodyn_vehicle_scenario benchmark::benchmark)
+  target_compile_definitions(vehicle_speed_benchmark PRIVATE CARGODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,181 @@
+// Manoeuvre loop: driver -> controls -> (hook: cargo wrench) -> truck step -> monitors and samples.
+
+#include "cargodyn/vehicle/manoeuvre.hpp"
+
+#include "cargodyn/vehicle/brake_lock.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace cargodyn::vehicle {
+
+std::array<double, 2> brake_load_case(int load_case) {
+    switch (load_case) {
+        case 1: return {10000.0, 5000.0};
+        case 2: return {13000.0, 6500.0};
+        case 3: return {16000.0, 8000.0};
+        default: throw std::invalid_argument("brake load case must be 1, 2 or 3");
+    }
+}
+
+const char* manoeuvre_keyword(ManoeuvreKind kind) {
+    switch (kind) {
+        case ManoeuvreKind::braking: return "braking";
+        case ManoeuvreKind::double_lane_change: return "double_lane_change";
+        case ManoeuvreKind::straight: return "straight";
+    }
+    return "unknown";
+}
+
+ManoeuvreResult run_manoeuvre(const TruckParameters& parameters, const ManoeuvreConfig& m,
+                              const DriverParameters& driver, const StepHook& hook) {
+    Truck truck(parameters);
+    return run_manoeuvre(truck, m, driver, hook);
+}
+
+namespace {
+
+/// Corners of the body outline on the road (world x, y), from the front-axle centre and yaw.
+std::array<Vec3, 4> outline_corners(const TruckParameters& p, const Vec3& front_axle, double yaw) {
+    const Vec3 ahead(std::cos(yaw), std::sin(yaw), 0.0);
+    const Vec3 left(-std::sin(yaw), std::cos(yaw), 0.0);
+    const Vec3 front = front_axle + p.outline.front_overhang * ahead;
+    const Vec3 rear = front_axle - (wheelbase(p) + p.outline.rear_overhang) * ahead;
+    const double half = 0.5 * p.outline.width;
+    return {front + half * left, front - half * left, rear + half * left, rear - half * left};
+}
+
+Sample make_sample(const Truck& truck, const ReferencePath& path) {
+    Sample s;
+    s.time = truck.time();
+    s.position = truck.centre_of_gravity();
+    s.velocity = truck.velocity();
+    s.speed = std::hypot(s.velocity.x(), s.velocity.y());
+    s.cardan = truck.cardan_angles();
+    s.cardan_rate = truck.cardan_rates();
+    for (int i = 0; i < wheel_count; ++i) {
+        const WheelState& w = truck.wheel(i);
+        s.wheels[i] = {w.normal_force,  w.longitudinal_force, w.lateral_force,
+                       w.normal_force / w.static_normal_force, w.spin, w.relative_spin,
+                       w.slip_ratio,    w.slip_angle,         w.is_locked};
+    }
+    s.steering_angle = truck.steering_angle();
+    const Vec3 fa = truck.front_axle_position();
+    s.path_deviation = fa.y() - path.lateral_position(fa.x());
+    s.lateral_acceleration = s.speed * s.cardan_rate.z();
+    return s;
+}
+
+}  // namespace
+
+ManoeuvreResult run_manoeuvre(Truck& truck, const ManoeuvreConfig& m,
+                              const DriverParameters& driver_parameters, const StepHook& hook) {
+    const TruckParameters& p = truck.parameters();
+    TruckControls controls;
+    controls.road_friction = m.road_friction;
+    truck.set_controls(controls);
+    truck.set_speed(m.entry_speed);
+
+    const double x0 = truck.front_axle_position().x();
+    const ReferencePath path = m.kind == ManoeuvreKind::double_lane_change
+                                   ? ReferencePath::iso3888_1(p.outline.width, x0 + m.run_up,
+                                                              m.lane_offset)
+                                   : ReferencePath::straight(1e9);
+    PidDriver driver(driver_parameters, path, m.entry_speed);
+    GateMonitor gates(path);
+
+    ManoeuvreResult result;
+    ManoeuvreSummary& summary = result.summary;
+    summary.kind = manoeuvre_keyword(m.kind);
+    summary.entry_speed = m.entry_speed;
+
+    const double dt = truck.timestep();
+    const long sample_every = std::max(1L, std::lround(1.0 / (m.sample_rate * dt)));
+    const bool braking = m.kind == ManoeuvreKind::braking;
+    double brake_start_speed = 0.0, brake_start_x = 0.0;
+    bool brake_started = false, complete = false;
+    result.samples.push_back(make_sample(truck, path));
+
+    for (long step = 1; truck.time() < m.time_limit - 0.5 * dt; ++step) {
+        const double t = truck.time();
+        const Vec3 fa = truck.front_axle_position();
+        const Vec3 angles = truck.cardan_angles();
+        const Vec3 v = truck.velocity();
+        const double speed = v.x() * std::cos(angles.z()) + v.y() * std::sin(angles.z());
+
+        // brake onset: remember where and how fast
+        if (braking && t >= m.brake_start_time && !brake_started) {
+            brake_started = true;
+            brake_start_speed = speed;
+            brake_start_x = truck.centre_of_gravity().x();
+        }
+
+        // driver and controls
+        driver.set_speed_hold(driver_parameters.speed_hold && !brake_started);
+        driver.advance(dt, fa, angles.z(), speed);
+        controls.steering_angle = driver.steering_angle();
+        controls.drive_torque = {0.0, 0.0, driver.drive_torque(), driver.drive_torque()};
+        for (int i = 0; i < wheel_count; ++i)
+            controls.brake_torque[i] =
+                braking ? ramped_brake_torque(m.brake_torque[i < 2 ? 0 : 1], t, m.brake_start_time,
+                                              p.brakes.ramp_time)
+                        : 0.0;
+        truck.set_controls(controls);
+        if (hook) hook(truck);
+
+        truck.step();
+
+        // monitors: every step, so peaks and lock times do not depend on the sample rate
+        for (int i = 0; i < wheel_count; ++i) {
+            const WheelState& w = truck.wheel(i);
+            if (w.is_locked && std::abs(w.longitudinal_velocity) > 0.5 && !summary.first_lock_time[i])
+                summary.first_lock_time[i] = truck.time();
+        }
+        for (int axle = 0; axle < 2; ++axle) {
+            const double left = truck.wheel(2 * axle).normal_force;
+            const double right = truck.wheel(2 * axle + 1).normal_force;
+            if (left + right > 0.0)
+                summary.peak_load_transfer_ratio[axle] = std::max(
+                    summary.peak_load_transfer_ratio[axle], std::abs(right - left) / (left + right));
+        }
+        const Vec3 now = truck.cardan_angles();
+        summary.peak_roll_angle = std::max(summary.peak_roll_angle, std::abs(now.x()));
+        summary.peak_pitch_angle = std::max(summary.peak_pitch_angle, std::abs(now.y()));
+        const Vec3 fa_now = truck.front_axle_position();
+        gates.check(outline_corners(p, fa_now, now.z()), truck.time());
+
+        if (step % sample_every == 0) {
+            result.samples.push_back(make_sample(truck, path));
+            const Sample& s = result.samples.back();
+            summary.peak_lateral_deviation =
+                std::max(summary.peak_lateral_deviation, std::abs(s.path_deviation));
+            summary.peak_lateral_acceleration =
+                std::max(summary.peak_lateral_acceleration, std::abs(s.lateral_acceleration));
+        }
+
+        // end conditions
+        const Vec3 v_now = truck.velocity();
+        const double speed_now = std::hypot(v_now.x(), v_now.y());
+        if (brake_started && speed_now < m.standstill_speed) {
+            summary.stopped = true;
+            summary.stopping_time = truck.time() - m.brake_start_time;
+            summary.stopping_distance = truck.centre_of_gravity().x() - brake_start_x;
+            summary.mean_deceleration = brake_start_speed / summary.stopping_time;
+            break;
+        }
+        if (m.kind == ManoeuvreKind::double_lane_change &&
+            outline_corners(p, fa_now, now.z())[2].x() > path.end()) {
+            complete = true;
+            break;
+        }
+    }
+    if (result.samples.back().time < truck.time()) result.samples.push_back(make_sample(truck, path));
+    summary.duration = truck.time();
+    summary.gates_hit = gates.lanes_hit();
+    summary.worst_gate_excursion = gates.worst_excursion();
+    summary.gates_passed = complete && summary.gates_hit.empty();
+    return result;
+}
+
+}  // namespace cargodyn::vehicle

@@ -1,0 +1,92 @@
+// The manoeuvres a vehicle scenario runs (full braking, ISO 3888-1 double lane change, straight
+// run), the time series they record and the figures of merit they report.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cargodyn/vehicle/pid_driver.hpp"
+#include "cargodyn/vehicle/truck.hpp"
+
+namespace cargodyn::vehicle {
+
+enum class ManoeuvreKind { braking, double_lane_change, straight };
+
+/// Per-wheel brake torques of the paper's load cases 1-3 (Fleissner et al. 2010, Table 4),
+/// read as per-wheel torques: {front, rear} [N m].
+std::array<double, 2> brake_load_case(int load_case);
+
+struct ManoeuvreConfig {
+    ManoeuvreKind kind = ManoeuvreKind::braking;
+    double entry_speed = 20.0;               ///< initial forward speed [m/s]
+    std::array<double, 2> brake_torque = {10000.0, 5000.0};  ///< per wheel {front, rear} [N m]
+    double brake_start_time = 0.5;           ///< [s]
+    double time_limit = 15.0;                ///< [s]
+    double road_friction = 0.8;              ///< [-]
+    double standstill_speed = 0.05;          ///< braking ends below this speed [m/s]
+    double run_up = 30.0;                    ///< distance from the start to the first gate [m]
+    double lane_offset = 3.5;                ///< ISO 3888-1 offset of the cone lines [m]
+    double sample_rate = 500.0;              ///< timeseries rows per second [1/s]
+};
+
+/// One row of the time series.
+struct WheelSample {
+    double normal_force, longitudinal_force, lateral_force, normalised_normal_force;
+    double spin, relative_spin, slip_ratio, slip_angle;
+    bool is_locked;
+};
+
+struct Sample {
+    double time;
+    Vec3 position;      ///< centre of gravity [m, world]
+    Vec3 velocity;      ///< rear-frame reference point [m/s, world]
+    double speed;       ///< horizontal speed [m/s]
+    Vec3 cardan;        ///< roll, pitch, yaw [rad]
+    Vec3 cardan_rate;   ///< [rad/s]
+    std::array<WheelSample, wheel_count> wheels;
+    double steering_angle;   ///< road-wheel angle [rad]
+    double path_deviation;   ///< y of the front-axle centre minus the path's [m]
+    double lateral_acceleration;  ///< speed times yaw rate [m/s^2]
+};
+
+struct ManoeuvreSummary {
+    std::string kind;
+    double entry_speed = 0.0;
+    double duration = 0.0;                       ///< simulated time [s]
+    bool stopped = false;                        ///< braking reached standstill
+    double stopping_distance = 0.0;              ///< from brake start [m]
+    double stopping_time = 0.0;                  ///< from brake start [s]
+    double mean_deceleration = 0.0;              ///< speed at brake start / stopping time [m/s^2]
+    std::array<std::optional<double>, wheel_count> first_lock_time{};  ///< [s]
+    double peak_roll_angle = 0.0;                ///< max |roll| [rad]
+    double peak_pitch_angle = 0.0;               ///< max |pitch| [rad]
+    std::array<double, 2> peak_load_transfer_ratio{};  ///< max |LTR| front, rear [-]
+    double peak_lateral_deviation = 0.0;         ///< max |path deviation| [m]
+    double peak_lateral_acceleration = 0.0;      ///< [m/s^2]
+    std::vector<std::string> gates_hit;          ///< lanes whose cone lines were crossed
+    double worst_gate_excursion = 0.0;           ///< [m]
+    bool gates_passed = false;                   ///< lane change complete and no gate hit
+};
+
+struct ManoeuvreResult {
+    std::vector<Sample> samples;
+    ManoeuvreSummary summary;
+};
+
+/// Called once per step before the truck steps (co-simulation hook; may set the cargo wrench).
+using StepHook = std::function<void(Truck&)>;
+
+/// Run one manoeuvre with the truck alone (the cargo wrench stays as the hook sets it).
+ManoeuvreResult run_manoeuvre(const TruckParameters& truck, const ManoeuvreConfig& manoeuvre,
+                              const DriverParameters& driver, const StepHook& hook = {});
+
+/// Run a manoeuvre on an existing truck (a user MJCF model, or one prepared by a test).
+ManoeuvreResult run_manoeuvre(Truck& truck, const ManoeuvreConfig& manoeuvre,
+                              const DriverParameters& driver, const StepHook& hook = {});
+
+const char* manoeuvre_keyword(ManoeuvreKind kind);
+
+}  // namespace cargodyn::vehicle

@@ -1,0 +1,53 @@
+// Driver model: a PID controller on the lateral deviation of a preview point from the reference
+// path, steering through a first-order actuator (the two driver states: deviation integral and
+// actuator angle), and a PI speed hold on the rear-wheel drive torque that can be switched off.
+// Structure after Chrono's ChPathFollowerDriver (shared/reference/validation-data.md sec. 1.4).
+#pragma once
+
+#include "cargodyn/vehicle/reference_path.hpp"
+
+namespace cargodyn::vehicle {
+
+struct DriverParameters {
+    double preview_distance = 12.0;        ///< preview point ahead of the front axle [m]
+    double proportional_gain = 0.06;       ///< road-wheel angle per deviation [rad/m]
+    double integral_gain = 0.0;            ///< [rad/(m s)]
+    double derivative_gain = 0.01;         ///< [rad s/m]
+    double actuator_time_constant = 0.1;   ///< first-order steering actuator lag [s]
+    double max_steering_angle = 0.5;       ///< command limit [rad]
+    bool speed_hold = true;                ///< false: no drive torque (coasting)
+    double speed_gain = 4000.0;            ///< drive torque per wheel per speed error [N m s/m]
+    double speed_integral_gain = 2000.0;   ///< [N m/m]
+    double max_drive_torque = 10000.0;     ///< per driven wheel [N m]
+};
+
+class PidDriver {
+public:
+    PidDriver(const DriverParameters& parameters, const ReferencePath& path, double target_speed);
+
+    /// Advance the driver states over dt [s] given the front-axle centre (world), the yaw angle
+    /// [rad] and the forward speed [m/s].
+    void advance(double dt, const Vec3& front_axle, double yaw, double speed);
+
+    double steering_angle() const { return actuator_angle_; }  ///< actuator output [rad]
+    double drive_torque() const { return drive_torque_; }      ///< per rear wheel [N m]
+    double preview_deviation() const { return deviation_; }    ///< y_path - y_preview [m]
+    void set_speed_hold(bool on) { speed_hold_ = on; }
+
+private:
+    DriverParameters p_;
+    const ReferencePath* path_;
+    double target_speed_;
+    bool speed_hold_;
+    // driver states
+    double deviation_integral_ = 0.0;  // [m s]
+    double actuator_angle_ = 0.0;      // [rad]
+    // speed hold state and outputs
+    double speed_error_integral_ = 0.0;
+    double drive_torque_ = 0.0;
+    double deviation_ = 0.0;
+    double previous_deviation_ = 0.0;
+    bool first_ = true;
+};
+
+}  // namespace cargodyn::vehicle

@@ -1,0 +1,78 @@
+// Reference paths and the gate monitor (see reference_path.hpp).
+
+#include "cargodyn/vehicle/reference_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace cargodyn::vehicle {
+
+ReferencePath ReferencePath::straight(double length) {
+    ReferencePath p;
+    p.knots_ = {{-1e9, 0.0}, {1e9, 0.0}};
+    p.end_ = length;
+    return p;
+}
+
+ReferencePath ReferencePath::iso3888_1(double b, double start, double lane_offset) {
+    ReferencePath p;
+    const double entry_width = 1.1 * b + 0.25;
+    const double offset_width = 1.2 * b + 0.25;
+    const double exit_width = 1.3 * b + 0.25;
+    // left cone lines lane_offset apart: offset-lane centre from the entry-lane centre
+    const double offset_centre = 0.5 * entry_width + lane_offset - 0.5 * offset_width;
+    const double x1 = start + 15.0, x2 = x1 + 30.0, x3 = x2 + 25.0, x4 = x3 + 25.0, x5 = x4 + 30.0;
+    p.knots_ = {{-1e9, 0.0}, {x1, 0.0}, {x2, offset_centre}, {x3, offset_centre}, {x4, 0.0},
+                {1e9, 0.0}};
+    p.lanes_ = {{"entry", start, x1, 0.0, entry_width},
+                {"offset", x2, x3, offset_centre, offset_width},
+                {"exit", x4, x5, 0.0, exit_width}};
+    p.end_ = x5;
+    return p;
+}
+
+double ReferencePath::lateral_position(double x) const {
+    const auto it = std::upper_bound(knots_.begin(), knots_.end(), x,
+                                     [](double v, const std::array<double, 2>& k) { return v < k[0]; });
+    if (it == knots_.begin()) return knots_.front()[1];
+    if (it == knots_.end()) return knots_.back()[1];
+    const auto& a = *(it - 1);
+    const auto& b = *it;
+    const double u = (x - a[0]) / (b[0] - a[0]);
+    return a[1] + (b[1] - a[1]) * 0.5 * (1.0 - std::cos(std::numbers::pi * u));
+}
+
+double ReferencePath::slope(double x) const {
+    const auto it = std::upper_bound(knots_.begin(), knots_.end(), x,
+                                     [](double v, const std::array<double, 2>& k) { return v < k[0]; });
+    if (it == knots_.begin() || it == knots_.end()) return 0.0;
+    const auto& a = *(it - 1);
+    const auto& b = *it;
+    const double length = b[0] - a[0];
+    const double u = (x - a[0]) / length;
+    return (b[1] - a[1]) * 0.5 * std::numbers::pi / length * std::sin(std::numbers::pi * u);
+}
+
+void GateMonitor::check(const std::array<Vec3, 4>& corners, double time) {
+    for (std::size_t k = 0; k < lanes_.size(); ++k) {
+        const GatedLane& lane = lanes_[k];
+        for (const Vec3& c : corners) {
+            if (c.x() < lane.start || c.x() > lane.end) continue;
+            const double beyond = std::abs(c.y() - lane.centre) - 0.5 * lane.width;
+            if (beyond > 0.0) {
+                worst_ = std::max(worst_, beyond);
+                if (!hit_[k]) hit_[k] = time;
+            }
+        }
+    }
+}
+
+std::vector<std::string> GateMonitor::lanes_hit() const {
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < lanes_.size(); ++k)
+        if (hit_[k]) names.push_back(lanes_[k].name);
+    return names;
+}
+
+}  // namespace cargodyn::vehicle
