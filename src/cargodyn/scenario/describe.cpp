@@ -121,12 +121,17 @@ std::string describe(const Scenario& s) {
     out += fmt::format("run       {}, duration {} s, seed {}, threads {}\n", s.run.name,
                        s.run.duration, s.run.seed,
                        s.run.threads > 0 ? fmt::format("{}", s.run.threads) : "all");
-    out += fmt::format("tank      {}\n", tank_text(s.tank));
-    out += fmt::format("cargo     {}\n", cargo_text(s));
-    out +=
-        fmt::format("settling  {} s to {} s, damping boost {} 1/s, energy rate threshold {} 1/s\n",
-                    s.settling.min_time, s.settling.max_time, s.settling.damping_boost,
-                    s.settling.energy_rate_threshold);
+    if (s.has_cargo) {
+        out += fmt::format("tank      {}\n", tank_text(s.tank));
+        out += fmt::format("cargo     {}\n", cargo_text(s));
+        out += fmt::format(
+            "settling  {} s to {} s, damping boost {} 1/s, energy rate threshold {} "
+            "1/s\n",
+            s.settling.min_time, s.settling.max_time, s.settling.damping_boost,
+            s.settling.energy_rate_threshold);
+    } else {
+        out += "cargo     none in the scenario: the load is part of the vehicle model\n";
+    }
     if (s.motion) out += fmt::format("motion    {}\n", motion_text(*s.motion));
     if (s.has_vehicle) {
         std::string tables;

@@ -333,14 +333,6 @@ Scenario load_scenario(const std::filesystem::path& file) {
     check_top_level(root, file);
     TableReader top(root, file, "");
 
-    // the cargo side: tables every scenario has
-    s.run = read_run(required_table(top, "run", "at least 'duration'"), file);
-    s.tank = read_tank(required_table(top, "tank", "'shape' and its dimensions"));
-    s.cargo = read_cargo(
-        required_table(top, "cargo", "'fill_fraction' or 'mass', and [cargo.granular]"), s.tank);
-    if (auto t = top.table("settling")) s.settling = read_settling(*t);
-    if (auto t = top.table("output")) s.output = read_output(*t);
-
     // tables of a coupled run are recognised and left to the vehicle code
     std::vector<std::pair<std::uint32_t, std::string>> deferred;
     for (const auto& [k, node] : root) {
@@ -355,6 +347,23 @@ Scenario load_scenario(const std::filesystem::path& file) {
         if (!s.has_vehicle && contains(s.vehicle_tables, needs_vehicle))
             top.fail(needs_vehicle, "a [vehicle] table alongside it",
                      fmt::format("[{}] without [vehicle]", needs_vehicle));
+
+    // a vehicle run may carry its load in the vehicle model: then neither [tank] nor [cargo]
+    s.has_cargo = !s.has_vehicle || top.has("tank") || top.has("cargo");
+    s.run = read_run(required_table(top, "run", "at least 'duration'"), file);
+    if (s.has_cargo) {
+        s.tank = read_tank(required_table(top, "tank", "'shape' and its dimensions"));
+        s.cargo = read_cargo(
+            required_table(top, "cargo", "'fill_fraction' or 'mass', and [cargo.granular]"),
+            s.tank);
+    }
+    if (auto t = top.table("settling")) {
+        if (!s.has_cargo)
+            top.fail("settling", "no [settling] in a run without [tank] and [cargo]",
+                     "a [settling] table");
+        s.settling = read_settling(*t);
+    }
+    if (auto t = top.table("output")) s.output = read_output(*t);
 
     // prescribed motion (cargo alone) or a vehicle (coupled run), never both
     std::optional<TableReader> motion = top.table("motion");

@@ -105,6 +105,9 @@ struct Scenario {
     /// True when the file has a [vehicle] table: a coupled run, whose vehicle-side tables are
     /// read by the vehicle code, not by load_scenario.
     bool has_vehicle = false;
+    /// False only for a vehicle run without [tank] and [cargo], whose load is part of the
+    /// vehicle model (rigid cargo); `tank`, `cargo` and `settling` then hold defaults only.
+    bool has_cargo = true;
     /// Top-level tables present in the file and left unread for the vehicle and co-simulation
     /// code, in file order ("vehicle", "manoeuvre", "driver", "coupling").
     std::vector<std::string> vehicle_tables;

@@ -245,6 +245,27 @@ TEST_F(ScenarioFiles, VehicleTablesAreLeftToTheVehicleCode) {
     EXPECT_EQ(s.vehicle_tables, (std::vector<std::string>{"vehicle", "manoeuvre"}));
 }
 
+TEST_F(ScenarioFiles, VehicleRunMayCarryItsLoadInTheVehicleModel) {
+    const std::filesystem::path file =
+        write("rigid.toml", "[run]\nduration = 5.0\n\n[vehicle]\nfile = \"truck.toml\"\n");
+    const Scenario s = load_scenario(file);
+    EXPECT_TRUE(s.has_vehicle);
+    EXPECT_FALSE(s.has_cargo);
+    EXPECT_EQ(s.vehicle_tables, std::vector<std::string>{"vehicle"});
+}
+
+TEST_F(ScenarioFiles, TankWithoutCargoIsRejectedInAVehicleRun) {
+    const std::string m = error_for(
+        "[run]\nduration = 5.0\n\n[tank]\nshape = \"box\"\nlength = 1\nwidth = 1\nheight = "
+        "1\n\n[vehicle]\nfile = \"truck.toml\"\n");
+    EXPECT_TRUE(mentions(m, "missing table [cargo]"));
+}
+
+TEST_F(ScenarioFiles, CargoOnlyRunWithoutTankIsRejected) {
+    const std::string m = error_for("[run]\nduration = 5.0\n\n[motion]\nkind = \"rest\"\n");
+    EXPECT_TRUE(mentions(m, "missing table [tank]"));
+}
+
 TEST_F(ScenarioFiles, MotionAndVehicleTogetherAreRejected) {
     const std::string m = error_for(valid_text + "\n[vehicle]\nfile = \"truck.toml\"\n");
     EXPECT_TRUE(mentions(m, "either [motion]"));
