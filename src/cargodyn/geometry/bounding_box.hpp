@@ -2,9 +2,9 @@
 // tolerance), the contact grid (cell layout) and the compartment query.
 #pragma once
 
-#include <limits>
-
 #include "cargodyn/core/types.hpp"
+
+#include <limits>
 
 namespace cargodyn::geometry {
 

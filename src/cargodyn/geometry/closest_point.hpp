@@ -3,9 +3,9 @@
 // section 5.1.5, ClosestPtPointTriangle; header-only so the contact loop can inline it.
 #pragma once
 
-#include <cstdint>
-
 #include "cargodyn/core/types.hpp"
+
+#include <cstdint>
 
 namespace cargodyn::geometry {
 
@@ -27,10 +27,13 @@ constexpr bool is_vertex(TriangleFeature f) {
 constexpr int local_index(TriangleFeature f) {
     switch (f) {
         case TriangleFeature::edge1:
-        case TriangleFeature::vertex1: return 1;
+        case TriangleFeature::vertex1:
+            return 1;
         case TriangleFeature::edge2:
-        case TriangleFeature::vertex2: return 2;
-        default: return 0;
+        case TriangleFeature::vertex2:
+            return 2;
+        default:
+            return 0;
     }
 }
 

@@ -3,15 +3,15 @@
 // & Aanaes 2005 (angle-weighted pseudo-normals); docs/models/tank_geometry.md.
 #include "cargodyn/geometry/mesh_contact_grid.hpp"
 
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/geometry/closest_point.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <unordered_map>
-
-#include "cargodyn/core/error.hpp"
-#include "cargodyn/geometry/closest_point.hpp"
 
 namespace cargodyn::geometry {
 namespace {
@@ -30,8 +30,10 @@ struct EdgeKey {
 };
 struct EdgeKeyHash {
     std::size_t operator()(const EdgeKey& k) const {
-        std::uint64_t h = (static_cast<std::uint64_t>(k.first) << 32 | k.second) * 0x9E3779B97F4A7C15ull;
-        return static_cast<std::size_t>(h ^ (static_cast<std::uint64_t>(k.region) * 0xC2B2AE3D27D4EB4Full));
+        std::uint64_t h =
+            (static_cast<std::uint64_t>(k.first) << 32 | k.second) * 0x9E3779B97F4A7C15ull;
+        return static_cast<std::size_t>(
+            h ^ (static_cast<std::uint64_t>(k.region) * 0xC2B2AE3D27D4EB4Full));
     }
 };
 
@@ -43,7 +45,8 @@ std::uint64_t slot_hash(std::uint64_t key, int bits) {
 int rank(FeatureKind kind) { return static_cast<int>(kind); }
 
 /// CSR from (bucket, item) counts.
-void fill_csr(std::size_t buckets, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
+void fill_csr(std::size_t buckets,
+              const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
               std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& items) {
     start.assign(buckets + 1, 0);
     for (const auto& [bucket, item] : pairs) ++start[bucket + 1];
@@ -68,9 +71,9 @@ struct MeshContactGrid::Candidate {
 MeshContactGrid::MeshContactGrid(const TriangleMesh& mesh, double max_sphere_radius)
     : max_radius_(max_sphere_radius) {
     if (!(max_sphere_radius > 0.0) || !std::isfinite(max_sphere_radius))
-        throw GeometryError(fmt::format(
-            "MeshContactGrid: max_sphere_radius must be positive and finite, got {} m",
-            max_sphere_radius));
+        throw GeometryError(
+            fmt::format("MeshContactGrid: max_sphere_radius must be positive and finite, got {} m",
+                        max_sphere_radius));
     if (mesh.triangles.empty()) throw GeometryError("MeshContactGrid: the mesh has no triangles");
     if (!mesh.region.empty() && mesh.region.size() != mesh.triangles.size())
         throw GeometryError("MeshContactGrid: region must be empty or hold one entry per triangle");
@@ -78,12 +81,14 @@ MeshContactGrid::MeshContactGrid(const TriangleMesh& mesh, double max_sphere_rad
         for (auto v : mesh.triangles[t])
             if (v >= mesh.vertices.size() || !mesh.vertices[v].allFinite())
                 throw GeometryError(fmt::format(
-                    "MeshContactGrid: triangle {} refers to a missing or non-finite vertex {}", t, v));
+                    "MeshContactGrid: triangle {} refers to a missing or non-finite vertex {}", t,
+                    v));
         const Vec3 n = area_normal(mesh, t);
         const auto& tri = mesh.triangles[t];
-        const double longest = std::max({(mesh.vertices[tri[1]] - mesh.vertices[tri[0]]).squaredNorm(),
-                                         (mesh.vertices[tri[2]] - mesh.vertices[tri[1]]).squaredNorm(),
-                                         (mesh.vertices[tri[0]] - mesh.vertices[tri[2]]).squaredNorm()});
+        const double longest =
+            std::max({(mesh.vertices[tri[1]] - mesh.vertices[tri[0]]).squaredNorm(),
+                      (mesh.vertices[tri[2]] - mesh.vertices[tri[1]]).squaredNorm(),
+                      (mesh.vertices[tri[0]] - mesh.vertices[tri[2]]).squaredNorm()});
         if (!(n.norm() > 1e-12 * longest))
             throw GeometryError(fmt::format("MeshContactGrid: triangle {} is degenerate", t));
     }
@@ -118,8 +123,8 @@ void MeshContactGrid::build_topology(const TriangleMesh& mesh) {
         for (int k = 0; k < 3; ++k) {
             T.edge_inward[k] = T.normal.cross(corner[(k + 1) % 3] - corner[k]).normalized();
 
-            const std::uint64_t vkey = static_cast<std::uint64_t>(tri[k]) << 32 |
-                                       static_cast<std::uint32_t>(T.region);
+            const std::uint64_t vkey =
+                static_cast<std::uint64_t>(tri[k]) << 32 | static_cast<std::uint32_t>(T.region);
             const auto [vit, vnew] =
                 vertex_index.try_emplace(vkey, static_cast<std::uint32_t>(vertices_.size()));
             if (vnew) vertices_.push_back(mesh.vertices[tri[k]]);
@@ -323,8 +328,8 @@ int MeshContactGrid::find_contacts(const Vec3& centre, double radius, WallContac
         const double distance2 = (centre - closest.point).squaredNorm();
         if (distance2 >= radius2) continue;
 
-        Candidate c{closest.point, std::sqrt(distance2), t, t, closest.feature,
-                    FeatureKind::face, T.region};
+        Candidate c{closest.point,   std::sqrt(distance2), t,       t,
+                    closest.feature, FeatureKind::face,    T.region};
         if (is_edge(closest.feature)) {
             c.kind = FeatureKind::edge;
             c.feature = face_count + T.edge[local_index(closest.feature)];

@@ -4,11 +4,11 @@
 // Reference: docs/models/tank_geometry.md (the one-contact-per-feature rule).
 #pragma once
 
-#include <cstdint>
-#include <vector>
-
 #include "cargodyn/geometry/triangle_mesh.hpp"
 #include "cargodyn/geometry/wall_contact.hpp"
+
+#include <cstdint>
+#include <vector>
 
 namespace cargodyn::geometry {
 
@@ -24,16 +24,16 @@ namespace cargodyn::geometry {
 /// remain, and on a convex ridge the ridge edge remains. Edges and vertices shared by triangles
 /// have one id; an edge or vertex point straight below the centre along an incident face's
 /// normal (a tie on a flat wall) is reported as that face; contacts whose points coincide are
-/// merged, preferring face, then edge, then vertex. Contacts come only from the sphere's home region: the
-/// compartment whose surface has the centre inside (judged at that region's nearest contact
-/// with the feature's pseudo-normal), else the region of the nearest contact, so a sphere next
-/// to a baffle is not pushed by the neighbouring compartment's surface.
-/// The grid stores, per cell of edge h = max(2 r_max, diagonal / 512), every triangle within
-/// r_max + h sqrt(3) / 2 of the cell centre, so a query reads the one cell holding the centre.
-/// A bounding-volume hierarchy was the alternative: no memory per empty-space cell but a
-/// logarithmic descent per query, slower for the uniform particle sizes of a cargo.
+/// merged, preferring face, then edge, then vertex. Contacts come only from the sphere's home
+/// region: the compartment whose surface has the centre inside (judged at that region's nearest
+/// contact with the feature's pseudo-normal), else the region of the nearest contact, so a sphere
+/// next to a baffle is not pushed by the neighbouring compartment's surface. The grid stores, per
+/// cell of edge h = max(2 r_max, diagonal / 512), every triangle within r_max + h sqrt(3) / 2 of
+/// the cell centre, so a query reads the one cell holding the centre. A bounding-volume hierarchy
+/// was the alternative: no memory per empty-space cell but a logarithmic descent per query, slower
+/// for the uniform particle sizes of a cargo.
 class MeshContactGrid {
-public:
+  public:
     /// Builds the grid for spheres of radius up to max_sphere_radius [m]. Throws GeometryError for
     /// a mesh without triangles, non-finite vertices, indices out of range, degenerate triangles
     /// or a non-positive radius. The mesh need not outlive the grid (it is copied).
@@ -53,13 +53,13 @@ public:
     /// Edge of a grid cell [m].
     double cell_size() const { return cell_; }
 
-private:
+  private:
     struct Triangle {
         Vec3 a, b, c;
-        Vec3 normal;                       ///< unit outward normal
-        Vec3 edge_inward[3];               ///< unit, in plane, perpendicular to edge k, into the triangle
-        std::uint32_t edge[3];             ///< edge index of edge k (corner k to k+1)
-        std::uint32_t vertex[3];           ///< vertex index of corner k
+        Vec3 normal;              ///< unit outward normal
+        Vec3 edge_inward[3];      ///< unit, in plane, perpendicular to edge k, into the triangle
+        std::uint32_t edge[3];    ///< edge index of edge k (corner k to k+1)
+        std::uint32_t vertex[3];  ///< vertex index of corner k
         int region;
     };
     struct Candidate;
@@ -78,9 +78,9 @@ private:
 
     std::vector<Triangle> triangles_;
     std::vector<Vec3> vertices_;
-    std::vector<Vec3> edge_pseudo_normal_;    ///< unit, sum of incident face normals
-    std::vector<Vec3> vertex_pseudo_normal_;  ///< unit, angle-weighted sum of face normals
-    std::vector<std::uint32_t> edge_start_;   ///< CSR into edge_incident_
+    std::vector<Vec3> edge_pseudo_normal_;        ///< unit, sum of incident face normals
+    std::vector<Vec3> vertex_pseudo_normal_;      ///< unit, angle-weighted sum of face normals
+    std::vector<std::uint32_t> edge_start_;       ///< CSR into edge_incident_
     std::vector<std::uint32_t> edge_incident_;    ///< 3 * triangle + local edge
     std::vector<std::uint32_t> vertex_start_;     ///< CSR into vertex_incident_
     std::vector<std::uint32_t> vertex_incident_;  ///< 3 * triangle + corner

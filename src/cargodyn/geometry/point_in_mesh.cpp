@@ -45,7 +45,8 @@ PointInMesh::PointInMesh(const TriangleMesh& mesh)
     z0_ = box.min.z();
     const double extent_y = std::max(box.max.y() - y0_, 1e-300);
     const double extent_z = std::max(box.max.z() - z0_, 1e-300);
-    const double cells_wanted = std::clamp(static_cast<double>(triangles_.size()), 1.0, 512.0 * 512.0);
+    const double cells_wanted =
+        std::clamp(static_cast<double>(triangles_.size()), 1.0, 512.0 * 512.0);
     cell_ = std::sqrt(extent_y * extent_z / cells_wanted);
     cell_ = std::max({cell_, extent_y / 512.0, extent_z / 512.0});
     ny_ = std::clamp(static_cast<int>(extent_y / cell_) + 1, 1, 513);
@@ -110,8 +111,8 @@ void PointInMesh::for_each_crossing(const Vec3& p, Add&& add) const {
         if (!inside_projection(t, p.y(), p.z())) continue;
         // plane n . (x - a) = 0 solved for x at (p.y, p.z)
         const double x_hit =
-            t.a.x() - (t.normal.y() * (p.y() - t.a.y()) + t.normal.z() * (p.z() - t.a.z())) /
-                          t.normal.x();
+            t.a.x() -
+            (t.normal.y() * (p.y() - t.a.y()) + t.normal.z() * (p.z() - t.a.z())) / t.normal.x();
         if (x_hit > p.x()) add(t.region, t.normal.x() > 0.0 ? 1 : -1);
     }
 }

@@ -4,10 +4,10 @@
 // "Simulation of Simplicity"); reference: docs/models/tank_geometry.md.
 #pragma once
 
+#include "cargodyn/geometry/triangle_mesh.hpp"
+
 #include <cstdint>
 #include <vector>
-
-#include "cargodyn/geometry/triangle_mesh.hpp"
 
 namespace cargodyn::geometry {
 
@@ -22,7 +22,7 @@ namespace cargodyn::geometry {
 /// lattice points in box tanks) is counted exactly once. The generalised winding number was the
 /// alternative: robust without perturbation, but O(triangles) per query.
 class PointInMesh {
-public:
+  public:
     /// Builds the grid. The mesh should pass check_closed_and_oriented; an open mesh gives
     /// winding numbers that depend on the ray direction.
     explicit PointInMesh(const TriangleMesh& mesh);
@@ -37,7 +37,7 @@ public:
     /// True when some region holds p.
     bool contains(const Vec3& p) const { return region_containing(p) >= 0; }
 
-private:
+  private:
     struct ProjectedTriangle {
         std::array<std::uint32_t, 3> vertex;  ///< corner indices (for canonical edge order)
         Vec3 a;                               ///< first corner [m]
@@ -54,9 +54,9 @@ private:
     std::vector<Vec3> vertices_;
     std::vector<ProjectedTriangle> triangles_;
     int region_count_ = 0;
-    double y0_ = 0.0, z0_ = 0.0;  ///< grid origin in (y, z) [m]
-    double cell_ = 1.0;           ///< grid cell edge [m]
-    int ny_ = 1, nz_ = 1;         ///< grid cells along y and z
+    double y0_ = 0.0, z0_ = 0.0;             ///< grid origin in (y, z) [m]
+    double cell_ = 1.0;                      ///< grid cell edge [m]
+    int ny_ = 1, nz_ = 1;                    ///< grid cells along y and z
     std::vector<std::uint32_t> cell_start_;  ///< CSR offsets, ny_ * nz_ + 1
     std::vector<std::uint32_t> cell_items_;  ///< triangle indices per cell
 };

@@ -3,6 +3,8 @@
 // uint16 attribute), little-endian; ASCII = solid/facet/outer loop/vertex/endloop/endfacet.
 #include "cargodyn/geometry/stl.hpp"
 
+#include "cargodyn/core/error.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,8 +17,6 @@
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
-
-#include "cargodyn/core/error.hpp"
 
 namespace cargodyn::geometry {
 namespace {
@@ -104,7 +104,7 @@ std::string read_file(const std::filesystem::path& path) {
 
 /// Whitespace tokens of an ASCII STL with their line numbers.
 class Tokens {
-public:
+  public:
     explicit Tokens(std::string_view text) : text_(text) {}
 
     /// Next token, or an empty view at the end of the text.
@@ -125,7 +125,7 @@ public:
         return pos_ >= text_.size();
     }
 
-private:
+  private:
     void skip_space() {
         while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) {
             if (text_[pos_] == '\n') ++line_;
@@ -225,11 +225,10 @@ Soup parse_binary(const std::string& data, const std::string& file) {
         const char* record = data.data() + 84 + 50ull * t;
         for (int corner = 0; corner < 3; ++corner) {
             Vec3 p;
-            for (int i = 0; i < 3; ++i)
-                p[i] = read_le<float>(record + 12 + 12 * corner + 4 * i);
+            for (int i = 0; i < 3; ++i) p[i] = read_le<float>(record + 12 + 12 * corner + 4 * i);
             if (!p.allFinite())
-                throw IoError(fmt::format("STL file '{}': triangle {} has a non-finite vertex",
-                                          file, t));
+                throw IoError(
+                    fmt::format("STL file '{}': triangle {} has a non-finite vertex", file, t));
             soup.corners.push_back(p);
         }
         if (has_region) soup.region.push_back(read_le<std::uint16_t>(record + 48));
@@ -273,9 +272,8 @@ void write_binary(std::ofstream& out, const TriangleMesh& mesh, const std::strin
     if (mesh.triangles.size() > UINT32_MAX)
         throw IoError(fmt::format("STL file '{}': too many triangles for binary STL", file));
     char header[80] = {};
-    const std::string_view text = mesh.region.empty()
-                                      ? std::string_view("cargodyn binary STL")
-                                      : region_marker;
+    const std::string_view text =
+        mesh.region.empty() ? std::string_view("cargodyn binary STL") : region_marker;
     std::memcpy(header, text.data(), text.size());
     out.write(header, 80);
     const auto count = static_cast<std::uint32_t>(mesh.triangles.size());
@@ -311,7 +309,8 @@ TriangleMesh read_stl(const std::filesystem::path& path) {
         if (!ascii_error) return weld(soup, ascii_weld_tolerance);
         // a binary header may start with "solid": trust the size before reporting ASCII errors
         const bool binary_size =
-            data.size() >= 84 && data.size() == 84 + 50ull * read_le<std::uint32_t>(data.data() + 80);
+            data.size() >= 84 &&
+            data.size() == 84 + 50ull * read_le<std::uint32_t>(data.data() + 80);
         // control bytes mean binary (so a truncated binary gets the binary diagnosis)
         const bool has_control_bytes = std::any_of(data.begin(), data.end(), [](char ch) {
             const auto u = static_cast<unsigned char>(ch);

@@ -3,9 +3,9 @@
 // specified by 3D Systems (1989); docs/models/tank_geometry.md.
 #pragma once
 
-#include <filesystem>
-
 #include "cargodyn/geometry/triangle_mesh.hpp"
+
+#include <filesystem>
 
 namespace cargodyn::geometry {
 

@@ -2,12 +2,12 @@
 // the circle's cross-sectional area (regular polygon area n R^2 sin(2 pi / n) / 2).
 #include "cargodyn/geometry/tank_builders.hpp"
 
+#include "cargodyn/core/error.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "cargodyn/core/error.hpp"
 
 namespace cargodyn::geometry {
 namespace {
@@ -18,11 +18,11 @@ double compartment_length(const char* builder, double length, int compartments,
     if (!(length > 0.0) || !std::isfinite(length))
         throw GeometryError(fmt::format("{}: length must be positive, got {} m", builder, length));
     if (compartments < 1)
-        throw GeometryError(fmt::format("{}: compartments must be at least 1, got {}", builder,
-                                        compartments));
+        throw GeometryError(
+            fmt::format("{}: compartments must be at least 1, got {}", builder, compartments));
     if (!(baffle_thickness >= 0.0) || !std::isfinite(baffle_thickness))
-        throw GeometryError(fmt::format("{}: baffle_thickness must be >= 0, got {} m", builder,
-                                        baffle_thickness));
+        throw GeometryError(
+            fmt::format("{}: baffle_thickness must be >= 0, got {} m", builder, baffle_thickness));
     const double interior = (length - (compartments - 1) * baffle_thickness) / compartments;
     if (!(interior > 0.0))
         throw GeometryError(fmt::format(

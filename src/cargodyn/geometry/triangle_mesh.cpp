@@ -2,18 +2,20 @@
 // (volume and centroid by the divergence theorem; closed-surface check by edge counting).
 #include "cargodyn/geometry/triangle_mesh.hpp"
 
+#include "cargodyn/core/error.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
-#include "cargodyn/core/error.hpp"
-
 namespace cargodyn::geometry {
 namespace {
 
-std::string format_point(const Vec3& p) { return fmt::format("({:.9g}, {:.9g}, {:.9g})", p.x(), p.y(), p.z()); }
+std::string format_point(const Vec3& p) {
+    return fmt::format("({:.9g}, {:.9g}, {:.9g})", p.x(), p.y(), p.z());
+}
 
 /// Uses of one undirected edge within one region.
 struct EdgeUse {
@@ -31,11 +33,12 @@ std::string region_label(const TriangleMesh& mesh, int region) {
 }
 
 void check_indices_and_values(const TriangleMesh& mesh, const std::string& name) {
-    if (mesh.triangles.empty()) throw GeometryError(fmt::format("mesh '{}' has no triangles", name));
+    if (mesh.triangles.empty())
+        throw GeometryError(fmt::format("mesh '{}' has no triangles", name));
     if (!mesh.region.empty() && mesh.region.size() != mesh.triangles.size())
-        throw GeometryError(fmt::format(
-            "mesh '{}': region has {} entries, expected one per triangle ({}) or none", name,
-            mesh.region.size(), mesh.triangles.size()));
+        throw GeometryError(
+            fmt::format("mesh '{}': region has {} entries, expected one per triangle ({}) or none",
+                        name, mesh.region.size(), mesh.triangles.size()));
     for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
         if (!mesh.vertices[v].allFinite())
             throw GeometryError(fmt::format("mesh '{}': vertex {} is not finite: {}", name, v,
@@ -47,8 +50,8 @@ void check_indices_and_values(const TriangleMesh& mesh, const std::string& name)
                     "mesh '{}': triangle {} refers to vertex {}, but there are only {} vertices",
                     name, t, index, mesh.vertices.size()));
         if (!mesh.region.empty() && mesh.region[t] < 0)
-            throw GeometryError(fmt::format("mesh '{}': triangle {} has negative region {}",
-                                            name, t, mesh.region[t]));
+            throw GeometryError(fmt::format("mesh '{}': triangle {} has negative region {}", name,
+                                            t, mesh.region[t]));
     }
 }
 
@@ -58,7 +61,8 @@ void check_not_degenerate(const TriangleMesh& mesh, const std::string& name) {
         const Vec3& a = mesh.vertices[tri[0]];
         const Vec3& b = mesh.vertices[tri[1]];
         const Vec3& c = mesh.vertices[tri[2]];
-        const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+        const double longest =
+            std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
         const double twice_area = (b - a).cross(c - a).norm();
         if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0] || longest == 0.0 ||
             twice_area <= 1e-12 * longest)

@@ -3,13 +3,13 @@
 // boundary. Reference: docs/models/tank_geometry.md.
 #pragma once
 
+#include "cargodyn/core/types.hpp"
+#include "cargodyn/geometry/bounding_box.hpp"
+
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include "cargodyn/core/types.hpp"
-#include "cargodyn/geometry/bounding_box.hpp"
 
 namespace cargodyn::geometry {
 
@@ -17,8 +17,8 @@ namespace cargodyn::geometry {
 /// compartment) whose triangles are ordered counter-clockwise seen from outside, so normals
 /// (b - a) x (c - a) point away from the cargo.
 struct TriangleMesh {
-    std::vector<Vec3> vertices;                             ///< vertex positions [m, mesh frame]
-    std::vector<std::array<std::uint32_t, 3>> triangles;    ///< corner indices into vertices
+    std::vector<Vec3> vertices;                           ///< vertex positions [m, mesh frame]
+    std::vector<std::array<std::uint32_t, 3>> triangles;  ///< corner indices into vertices
     std::vector<int> region;  ///< per triangle: compartment index >= 0; empty means all 0
 };
 

@@ -2,9 +2,9 @@
 // ContactPoint. Reference: docs/models/tank_geometry.md (contact rule, feature ids).
 #pragma once
 
-#include <cstdint>
-
 #include "cargodyn/core/types.hpp"
+
+#include <cstdint>
 
 namespace cargodyn::geometry {
 

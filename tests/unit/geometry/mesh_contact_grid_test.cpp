@@ -4,19 +4,19 @@
 // coordinates (1e-12) unless stated.
 #include "cargodyn/geometry/mesh_contact_grid.hpp"
 
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/geometry/closest_point.hpp"
+#include "cargodyn/geometry/tank_builders.hpp"
+
 #include <gtest/gtest.h>
 
+#include "unit/geometry/mesh_fixtures.hpp"
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
 #include <set>
 #include <tuple>
-
-#include "cargodyn/core/error.hpp"
-#include "cargodyn/geometry/closest_point.hpp"
-#include "cargodyn/geometry/tank_builders.hpp"
-#include "unit/geometry/mesh_fixtures.hpp"
 
 namespace cargodyn::geometry {
 namespace {
@@ -46,7 +46,9 @@ std::vector<OracleContact> brute_force_contacts(const TriangleMesh& mesh, const 
     const double merge = 1e-9 * bounding_box(mesh).diagonal();
     auto corner = [&](std::size_t t, int k) { return mesh.vertices[mesh.triangles[t][k]]; };
     auto distance_to = [&](std::size_t t) {
-        return (centre - closest_point_on_triangle(centre, corner(t, 0), corner(t, 1), corner(t, 2)).point).norm();
+        return (centre -
+                closest_point_on_triangle(centre, corner(t, 0), corner(t, 1), corner(t, 2)).point)
+            .norm();
     };
     auto has_vertex = [&](std::size_t t, std::uint32_t v) {
         const auto& tri = mesh.triangles[t];
@@ -65,7 +67,8 @@ std::vector<OracleContact> brute_force_contacts(const TriangleMesh& mesh, const 
     };
     std::vector<Found> found;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const ClosestPoint cp = closest_point_on_triangle(centre, corner(t, 0), corner(t, 1), corner(t, 2));
+        const ClosestPoint cp =
+            closest_point_on_triangle(centre, corner(t, 0), corner(t, 1), corner(t, 2));
         const double d = (centre - cp.point).norm();
         if (d >= radius) continue;
         const int region = region_of(mesh, t);
@@ -104,11 +107,13 @@ std::vector<OracleContact> brute_force_contacts(const TriangleMesh& mesh, const 
         pseudo.normalize();
 
         std::tuple<int, std::uint32_t, std::uint32_t> key;
-        if (kind == FeatureKind::face) key = {0, static_cast<std::uint32_t>(t), region};
+        if (kind == FeatureKind::face)
+            key = {0, static_cast<std::uint32_t>(t), region};
         else if (kind == FeatureKind::edge)
             key = {1, std::min(feature_vertices[0], feature_vertices[1]) * 100000u + region,
                    std::max(feature_vertices[0], feature_vertices[1])};
-        else key = {2, feature_vertices[0], region};
+        else
+            key = {2, feature_vertices[0], region};
 
         bool duplicate = false;
         for (const Found& f : found)
@@ -138,7 +143,8 @@ std::vector<OracleContact> brute_force_contacts(const TriangleMesh& mesh, const 
     // home region: nearest region whose own nearest contact is inside, else nearest contact's
     std::map<int, const Found*> nearest;
     for (const Found& f : found)
-        if (!nearest.count(f.region) || f.distance < nearest[f.region]->distance) nearest[f.region] = &f;
+        if (!nearest.count(f.region) || f.distance < nearest[f.region]->distance)
+            nearest[f.region] = &f;
     const Found* home = nullptr;
     for (const auto& [region, f] : nearest)
         if (!f->outside && (!home || f->distance < home->distance)) home = f;
@@ -157,12 +163,14 @@ bool point_less(const Vec3& a, const Vec3& b) {
 }
 
 /// Compares grid and oracle contacts; returns the number of contacts checked.
-int expect_same_contacts(const MeshContactGrid& grid, const TriangleMesh& mesh,
-                         const Vec3& centre, double radius) {
+int expect_same_contacts(const MeshContactGrid& grid, const TriangleMesh& mesh, const Vec3& centre,
+                         double radius) {
     std::vector<WallContact> got = contacts_of(grid, centre, radius);
     std::vector<OracleContact> want = brute_force_contacts(mesh, centre, radius);
-    std::sort(got.begin(), got.end(), [](auto& a, auto& b) { return point_less(a.point, b.point); });
-    std::sort(want.begin(), want.end(), [](auto& a, auto& b) { return point_less(a.point, b.point); });
+    std::sort(got.begin(), got.end(),
+              [](auto& a, auto& b) { return point_less(a.point, b.point); });
+    std::sort(want.begin(), want.end(),
+              [](auto& a, auto& b) { return point_less(a.point, b.point); });
     EXPECT_EQ(got.size(), want.size()) << "centre " << centre.transpose() << " radius " << radius;
     if (got.size() != want.size()) return 0;
     std::set<std::uint32_t> features;
@@ -188,8 +196,8 @@ void run_random_spheres(const TriangleMesh& mesh, double max_radius, int spheres
     for (int s = 0; s < spheres; ++s) {
         Vec3 centre;
         for (int a = 0; a < 3; ++a)
-            centre[a] = box.min[a] - 0.5 * max_radius +
-                        unit(rng) * (box.max[a] - box.min[a] + max_radius);
+            centre[a] =
+                box.min[a] - 0.5 * max_radius + unit(rng) * (box.max[a] - box.min[a] + max_radius);
         const double radius = max_radius * (0.3 + 0.7 * unit(rng));
         const int n = expect_same_contacts(grid, mesh, centre, radius);
         with_contact += n > 0;
@@ -260,8 +268,10 @@ TEST(MeshContactGrid, GivesThreeContactsInABoxCorner) {
     const TriangleMesh fine = test::make_fine_box(Vec3::Constant(-0.5), Vec3::Constant(0.5), 6, 4);
     for (const TriangleMesh* mesh : {&coarse, &fine}) {
         const MeshContactGrid grid(*mesh, radius);
-        for (const Vec3& offset : {Vec3(0.05, 0.05, 0.05), Vec3(0.03, 0.06, 0.08), Vec3(0.09, 0.01, 0.05)}) {
-            for (const Vec3& corner : {Vec3(-0.5, -0.5, -0.5), Vec3(0.5, 0.5, 0.5), Vec3(0.5, -0.5, 0.5)}) {
+        for (const Vec3& offset :
+             {Vec3(0.05, 0.05, 0.05), Vec3(0.03, 0.06, 0.08), Vec3(0.09, 0.01, 0.05)}) {
+            for (const Vec3& corner :
+                 {Vec3(-0.5, -0.5, -0.5), Vec3(0.5, 0.5, 0.5), Vec3(0.5, -0.5, 0.5)}) {
                 const Vec3 inward = -corner.cwiseSign();
                 const Vec3 centre = corner + offset.cwiseProduct(inward);
                 const auto contacts = contacts_of(grid, centre, radius);
@@ -272,12 +282,15 @@ TEST(MeshContactGrid, GivesThreeContactsInABoxCorner) {
                     features.insert(c.feature);
                     normal_sum += c.normal;
                     EXPECT_EQ(grid.feature_kind(c.feature), FeatureKind::face);
-                    const int axis = c.normal.cwiseAbs().maxCoeff() > 0.0
-                                         ? static_cast<int>(std::distance(
-                                               c.normal.data(),
-                                               std::max_element(c.normal.data(), c.normal.data() + 3,
-                                                                [](double a, double b) { return std::abs(a) < std::abs(b); })))
-                                         : 0;
+                    const int axis =
+                        c.normal.cwiseAbs().maxCoeff() > 0.0
+                            ? static_cast<int>(std::distance(
+                                  c.normal.data(),
+                                  std::max_element(c.normal.data(), c.normal.data() + 3,
+                                                   [](double a, double b) {
+                                                       return std::abs(a) < std::abs(b);
+                                                   })))
+                            : 0;
                     EXPECT_NEAR(c.overlap, radius - offset[axis], tolerance);
                 }
                 EXPECT_EQ(features.size(), 3u);
@@ -307,7 +320,8 @@ TEST(MeshContactGrid, PushesBackASpherePushedThroughAWall) {
     constexpr double radius = 0.1;
     const TriangleMesh mesh = make_box_tank(2.0, 1.0, 1.0, 1, 0.0);
     const MeshContactGrid grid(mesh, radius);
-    for (const Vec3& centre : {Vec3(-1.02, 0.1, -0.2), Vec3(-1.02, 0.0, 0.0), Vec3(-1.0, 0.2, 0.1)}) {
+    for (const Vec3& centre :
+         {Vec3(-1.02, 0.1, -0.2), Vec3(-1.02, 0.0, 0.0), Vec3(-1.0, 0.2, 0.1)}) {
         const auto contacts = contacts_of(grid, centre, radius);
         ASSERT_EQ(contacts.size(), 1u) << centre.transpose();
         EXPECT_LT((contacts[0].normal - Vec3::UnitX()).norm(), 1e-9) << centre.transpose();
@@ -388,6 +402,36 @@ TEST(MeshContactGrid, FeatureIdsAreSharedAndStable) {
     ASSERT_EQ(grid.find_contacts(centre, 0.1, a, 4), 1);
     ASSERT_EQ(grid.find_contacts(centre + Vec3(1e-4, 0, 0), 0.1, b, 4), 1);
     EXPECT_EQ(a[0].feature, b[0].feature);
+}
+
+TEST(MeshContactGrid, GivesTheSameContactsFromManyThreads) {
+    // the query is const and allocation-free: an OpenMP loop must reproduce the serial result
+    // bit for bit
+    const TriangleMesh mesh = make_cylinder_tank(0.5, 2.0, 2, 0.02, 32);
+    constexpr double radius = 0.05;
+    const MeshContactGrid grid(mesh, radius);
+    constexpr int spheres = 20000;
+    std::vector<Vec3> centres(spheres);
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (Vec3& c : centres) c = Vec3(u(rng), 0.55 * u(rng), 0.55 * u(rng));
+    std::vector<WallContact> serial(4 * spheres), parallel(4 * spheres);
+    std::vector<int> serial_count(spheres), parallel_count(spheres);
+    for (int i = 0; i < spheres; ++i)
+        serial_count[i] = grid.find_contacts(centres[i], radius, &serial[4 * i], 4);
+#pragma omp parallel for schedule(dynamic, 64)
+    for (int i = 0; i < spheres; ++i)
+        parallel_count[i] = grid.find_contacts(centres[i], radius, &parallel[4 * i], 4);
+    int total = 0;
+    for (int i = 0; i < spheres; ++i) {
+        ASSERT_EQ(serial_count[i], parallel_count[i]);
+        for (int k = 0; k < serial_count[i]; ++k) {
+            EXPECT_EQ(serial[4 * i + k].feature, parallel[4 * i + k].feature);
+            EXPECT_EQ(serial[4 * i + k].overlap, parallel[4 * i + k].overlap);
+        }
+        total += serial_count[i];
+    }
+    EXPECT_GT(total, 500);
 }
 
 TEST(MeshContactGrid, RejectsBadInput) {

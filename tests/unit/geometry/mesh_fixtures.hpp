@@ -3,11 +3,11 @@
 // from inside.
 #pragma once
 
+#include "cargodyn/geometry/triangle_mesh.hpp"
+
 #include <map>
 #include <random>
 #include <tuple>
-
-#include "cargodyn/geometry/triangle_mesh.hpp"
 
 namespace cargodyn::geometry::test {
 
@@ -42,14 +42,20 @@ inline TriangleMesh make_fine_box(const Vec3& lo, const Vec3& hi, int n, unsigne
     for (int u = 0; u < n; ++u)
         for (int v = 0; v < n; ++v) {
             // -x and +x (u along y, v along z)
-            quad(vertex(0, u, v), vertex(0, u, v + 1), vertex(0, u + 1, v + 1), vertex(0, u + 1, v));
-            quad(vertex(n, u, v), vertex(n, u + 1, v), vertex(n, u + 1, v + 1), vertex(n, u, v + 1));
+            quad(vertex(0, u, v), vertex(0, u, v + 1), vertex(0, u + 1, v + 1),
+                 vertex(0, u + 1, v));
+            quad(vertex(n, u, v), vertex(n, u + 1, v), vertex(n, u + 1, v + 1),
+                 vertex(n, u, v + 1));
             // -y and +y (u along x, v along z)
-            quad(vertex(u, 0, v), vertex(u + 1, 0, v), vertex(u + 1, 0, v + 1), vertex(u, 0, v + 1));
-            quad(vertex(u, n, v), vertex(u, n, v + 1), vertex(u + 1, n, v + 1), vertex(u + 1, n, v));
+            quad(vertex(u, 0, v), vertex(u + 1, 0, v), vertex(u + 1, 0, v + 1),
+                 vertex(u, 0, v + 1));
+            quad(vertex(u, n, v), vertex(u, n, v + 1), vertex(u + 1, n, v + 1),
+                 vertex(u + 1, n, v));
             // -z and +z (u along x, v along y)
-            quad(vertex(u, v, 0), vertex(u, v + 1, 0), vertex(u + 1, v + 1, 0), vertex(u + 1, v, 0));
-            quad(vertex(u, v, n), vertex(u + 1, v, n), vertex(u + 1, v + 1, n), vertex(u, v + 1, n));
+            quad(vertex(u, v, 0), vertex(u, v + 1, 0), vertex(u + 1, v + 1, 0),
+                 vertex(u + 1, v, 0));
+            quad(vertex(u, v, n), vertex(u + 1, v, n), vertex(u + 1, v + 1, n),
+                 vertex(u, v + 1, n));
         }
     mesh.region.assign(mesh.triangles.size(), region);
     return mesh;

@@ -3,13 +3,13 @@
 // Reference: exact geometry of the builders; points within 1e-9 m of a wall are not sampled.
 #include "cargodyn/geometry/point_in_mesh.hpp"
 
+#include "cargodyn/geometry/tank_builders.hpp"
+
 #include <gtest/gtest.h>
 
+#include "unit/geometry/mesh_fixtures.hpp"
 #include <cmath>
 #include <random>
-
-#include "cargodyn/geometry/tank_builders.hpp"
-#include "unit/geometry/mesh_fixtures.hpp"
 
 namespace cargodyn::geometry {
 namespace {
@@ -33,7 +33,8 @@ TEST(PointInMesh, LatticeInBoxTankMatchesAnalyticCompartments) {
                         std::abs(p.z()) < 0.5)
                         expected = c;
                 }
-                if (std::abs(std::abs(p.y()) - 0.5) < 1e-9 || std::abs(std::abs(p.z()) - 0.5) < 1e-9)
+                if (std::abs(std::abs(p.y()) - 0.5) < 1e-9 ||
+                    std::abs(std::abs(p.z()) - 0.5) < 1e-9)
                     continue;  // on a wall
                 ASSERT_EQ(test.region_containing(p), expected) << p.transpose();
                 inside_count += expected >= 0;

@@ -2,13 +2,13 @@
 // Reference: 3D Systems STL format; fixtures in tests/data/stl (make_fixtures.py regenerates).
 #include "cargodyn/geometry/stl.hpp"
 
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/geometry/tank_builders.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <unistd.h>
-
-#include "cargodyn/core/error.hpp"
-#include "cargodyn/geometry/tank_builders.hpp"
 
 namespace cargodyn::geometry {
 namespace {

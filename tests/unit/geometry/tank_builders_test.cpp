@@ -4,12 +4,12 @@
 // relative 1e-12 is checked as well.
 #include "cargodyn/geometry/tank_builders.hpp"
 
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/geometry/compartment.hpp"
+
 #include <gtest/gtest.h>
 
 #include <numbers>
-
-#include "cargodyn/core/error.hpp"
-#include "cargodyn/geometry/compartment.hpp"
 
 namespace cargodyn::geometry {
 namespace {
@@ -68,7 +68,8 @@ TEST(CylinderTank, PolygonKeepsTheCircleArea) {
     // n R^2 sin(2 pi / n) / 2 = pi r^2, and R -> r as n grows (R/r - 1 ~ (2 pi / n)^2 / 12).
     for (int n : {3, 6, 64, 1024}) {
         const double r = equal_area_circumradius(1.0, n);
-        EXPECT_NEAR(0.5 * n * r * r * std::sin(2.0 * std::numbers::pi / n), std::numbers::pi, 1e-12);
+        EXPECT_NEAR(0.5 * n * r * r * std::sin(2.0 * std::numbers::pi / n), std::numbers::pi,
+                    1e-12);
         EXPECT_GT(r, 1.0);
     }
     EXPECT_NEAR(equal_area_circumradius(1.0, 1024), 1.0, 1e-5);

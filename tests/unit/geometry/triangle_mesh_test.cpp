@@ -2,14 +2,14 @@
 // Reference: divergence theorem (volume of a unit box = 1, centroid at its centre).
 #include "cargodyn/geometry/triangle_mesh.hpp"
 
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/geometry/tank_builders.hpp"
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <utility>
-
-#include "cargodyn/core/error.hpp"
-#include "cargodyn/geometry/tank_builders.hpp"
 #include "unit/geometry/mesh_fixtures.hpp"
+#include <utility>
 
 namespace cargodyn::geometry {
 namespace {
