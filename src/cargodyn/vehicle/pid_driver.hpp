@@ -10,9 +10,9 @@ namespace cargodyn::vehicle {
 
 struct DriverParameters {
     double preview_distance = 12.0;        ///< preview point ahead of the front axle [m]
-    double proportional_gain = 0.06;       ///< road-wheel angle per deviation [rad/m]
+    double proportional_gain = 0.1;        ///< road-wheel angle per deviation [rad/m]
     double integral_gain = 0.0;            ///< [rad/(m s)]
-    double derivative_gain = 0.01;         ///< [rad s/m]
+    double derivative_gain = 0.02;         ///< [rad s/m]
     double actuator_time_constant = 0.1;   ///< first-order steering actuator lag [s]
     double max_steering_angle = 0.5;       ///< command limit [rad]
     bool speed_hold = true;                ///< false: no drive torque (coasting)

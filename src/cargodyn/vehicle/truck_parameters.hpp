@@ -24,7 +24,7 @@ struct SimilarityTyreParameters {
     double reference_load = 35000.0;        ///< F_z0 of the reference curves [N]
     double reference_friction = 0.8;        ///< mu_0 of the reference curves [-]
     double longitudinal_stiffness = 4.2e5;  ///< C_Fkappa0 = dF_x/dkappa at F_z0 [N]
-    double longitudinal_shape = 1.65;       ///< Magic Formula C_x [-]
+    double longitudinal_shape = 1.45;       ///< Magic Formula C_x [-]
     double longitudinal_curvature = 0.0;    ///< Magic Formula E_x [-]
     double cornering_stiffness = 1.6e5;     ///< C_Falpha0 = dF_y/dalpha at F_z0 [N/rad]
     double lateral_shape = 1.3;             ///< Magic Formula C_y [-]
