@@ -126,7 +126,7 @@ void Truck::set_speed(double speed) {
     for (int i = 0; i < wheel_count; ++i) {
         const AxleParameters& axle = i < 2 ? parameters_.front_axle : parameters_.rear_axle;
         const double deflection = 0.5 * loads[i < 2 ? 0 : 1] / axle.tyre.vertical_stiffness;
-        data_->qvel[dofs_->spin_dof[i]] = speed / (axle.tyre.unloaded_radius - deflection / 3.0);
+        data_->qvel[dofs_->spin_dof[i]] = speed / (axle.tyre.unloaded_radius - deflection);
         tyres_[i]->reset(ContactKinematics{speed, 0.0, speed, controls_.road_friction});
     }
     mj_forward(model_, data_);
@@ -185,7 +185,10 @@ void Truck::compute_wheel_forces() {
         const Vec3 omega_axle = body_velocity(m, d, dofs_->axle_body[i]).first;
         const Vec3 v_contact = v_centre + omega_axle.cross(contact - centre);
         const double spin = omega_wheel.dot(spin_axis);
-        const double effective_radius = tyre.unloaded_radius - std::max(deflection, 0.0) / 3.0;
+        // rolling radius = loaded radius: the tread slip is then the slip of the rigid wheel's
+        // contact point, so tyre-force work equals slip loss (r_0 - d/3 would add ~6 % of the
+        // rolling resistance as a spurious loss in a rigid-wheel multibody model)
+        const double effective_radius = std::min(loaded_radius, tyre.unloaded_radius);
 
         ContactKinematics& k = contact_[i];
         k.longitudinal_velocity = v_contact.dot(heading);

@@ -36,7 +36,7 @@ struct WheelState {
     double slip_ratio = 0.0;           ///< relaxed kappa' [-]
     double slip_angle = 0.0;           ///< relaxed alpha' [rad]
     double longitudinal_velocity = 0.0;  ///< V_x of the wheel over the road [m/s]
-    double effective_radius = 0.0;     ///< r_e = r_0 - deflection/3 [m]
+    double effective_radius = 0.0;     ///< rolling radius r_e, = loaded radius [m]
     double loaded_radius = 0.0;        ///< wheel centre to road [m]
     double brake_torque = 0.0;         ///< brake torque applied (sign: on the spin DOF) [N m]
     bool is_locked = false;            ///< the brake held the wheel at zero relative spin

@@ -1,0 +1,71 @@
+// Steady-state cornering at low lateral acceleration against the linear single-track model.
+// Reference: delta = l/R + (m_f/C_f - m_r/C_r) a_y (Gillespie, Fundamentals of Vehicle Dynamics,
+// eq. 6-14), with m_f, m_r the static axle masses and C_f, C_r the axle cornering stiffnesses
+// 2 C_Falpha(F_z,static) of the same similarity tyres. Tolerance: 5 % (issue 3): the lateral
+// load transfer changes the degressive C_Falpha by < 0.5 % at 0.5 m/s^2, the rear drive force
+// and the aligning moments shift the balance by about 1 %.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cargodyn/scenario/vehicle_tables.hpp"
+#include "cargodyn/vehicle/similarity_tyre.hpp"
+#include "cargodyn/vehicle/truck.hpp"
+
+namespace cargodyn::vehicle {
+namespace {
+
+TEST(SteadyStateCornering, SteeringAngleMatchesLinearSingleTrackModel) {
+    constexpr double tolerance = 0.05;
+    constexpr double speed = 15.0;           // [m/s]
+    constexpr double steering_command = 0.012;  // [rad] about 0.5 m/s^2 at 15 m/s
+    const TruckParameters p =
+        scenario::load_truck_parameters(CARGODYN_SOURCE_DIR "/models/truck_18t.toml");
+    Truck truck(p);
+    truck.set_speed(speed);
+
+    // constant steering, PI speed hold on the rear wheels, 10 s to reach steady state
+    TruckControls c;
+    c.steering_angle = steering_command;
+    double integral = 0.0;
+    const double dt = truck.timestep();
+    double yaw_rate = 0.0, wheel_angle = 0.0, forward_speed = 0.0;
+    int n = 0;
+    for (double t = 0.0; t < 10.0; t += dt) {
+        const Vec3 v = truck.velocity();
+        const double u = std::hypot(v.x(), v.y());
+        integral += (speed - u) * dt;
+        const double drive = std::max(0.0, 3000.0 * (speed - u) + 2000.0 * integral);
+        c.drive_torque = {0.0, 0.0, drive, drive};
+        truck.set_controls(c);
+        truck.step();
+        if (t > 8.0) {
+            yaw_rate += truck.cardan_rates().z();
+            wheel_angle += truck.steering_angle();
+            forward_speed += u;
+            ++n;
+        }
+    }
+    yaw_rate /= n;
+    wheel_angle /= n;
+    forward_speed /= n;
+
+    const double radius = forward_speed / yaw_rate;
+    const double lateral_acceleration = forward_speed * yaw_rate;
+    const auto loads = static_axle_loads(p);
+    const SimilarityTyre front(p.front_axle.tyre.similarity), rear(p.rear_axle.tyre.similarity);
+    const double cf = 2.0 * front.cornering_stiffness(0.5 * loads[0]);
+    const double cr = 2.0 * rear.cornering_stiffness(0.5 * loads[1]);
+    const double mf = loads[0] / p.gravity, mr = loads[1] / p.gravity;
+    const double expected = wheelbase(p) / radius + (mf / cf - mr / cr) * lateral_acceleration;
+
+    ASSERT_GT(lateral_acceleration, 0.3);
+    ASSERT_LT(lateral_acceleration, 1.0) << "low lateral acceleration (linear range)";
+    EXPECT_NEAR(wheel_angle / expected, 1.0, tolerance)
+        << "road-wheel angle " << wheel_angle << " rad, single-track " << expected << " rad (R = "
+        << radius << " m, a_y = " << lateral_acceleration << " m/s^2)";
+}
+
+}  // namespace
+}  // namespace cargodyn::vehicle
