@@ -99,7 +99,8 @@ ManoeuvreResult run_manoeuvre(Truck& truck, const ManoeuvreConfig& m,
 
     for (long step = 1; truck.time() < m.time_limit - 0.5 * dt; ++step) {
         const double t = truck.time();
-        const Vec3 fa = truck.front_axle_position();
+        // driver inputs from the start of the last step (0.5 ms old): no extra kinematics pass
+        const Vec3 fa = truck.front_axle_position_at_step_start();
         const Vec3 angles = truck.cardan_angles();
         const Vec3 v = truck.velocity();
         const double speed = v.x() * std::cos(angles.z()) + v.y() * std::sin(angles.z());
@@ -142,7 +143,7 @@ ManoeuvreResult run_manoeuvre(Truck& truck, const ManoeuvreConfig& m,
         const Vec3 now = truck.cardan_angles();
         summary.peak_roll_angle = std::max(summary.peak_roll_angle, std::abs(now.x()));
         summary.peak_pitch_angle = std::max(summary.peak_pitch_angle, std::abs(now.y()));
-        const Vec3 fa_now = truck.front_axle_position();
+        const Vec3 fa_now = truck.front_axle_position_at_step_start();
         gates.check(outline_corners(p, fa_now, now.z()), truck.time());
 
         if (step % sample_every == 0) {

@@ -133,6 +133,7 @@ void Truck::set_speed(double speed) {
     tank_velocity_before_ = body_velocity(model_, data_, dofs_->tank_body).second;
     tank_angular_velocity_before_ = Vec3::Zero();
     kinematics_stale_ = false;
+    front_axle_at_step_start_ = front_axle_position();
 }
 
 void Truck::step() {
@@ -142,6 +143,8 @@ void Truck::step() {
     const auto [omega, v] = body_velocity(model_, data_, dofs_->tank_body);
     tank_velocity_before_ = v;
     tank_angular_velocity_before_ = omega;
+    front_axle_at_step_start_ = to_vec(data_->xpos + 3 * dofs_->front_axle_body);
+    front_axle_at_step_start_.z() = 0.0;
 
     // our forces, in this order: the brakes last, as they react to all the others
     mju_zero(data_->qfrc_applied, model_->nv);
@@ -206,19 +209,21 @@ void Truck::compute_wheel_forces() {
         }
         const TyreForces f = tyres_[i]->forces(k, fz);
 
-        // tyre force at the contact point on the wheel; aligning moment on the steered part
-        const Vec3 force = f.longitudinal * heading + f.lateral * lateral + fz * up;
-        const Vec3 zero = Vec3::Zero();
-        mj_applyFT(m, d, force.data(), zero.data(), contact.data(), wheel, d->qfrc_applied);
-        const Vec3 aligning = f.aligning_moment * up;
-        mj_applyFT(m, d, zero.data(), aligning.data(), contact.data(),
-                   i < 2 ? dofs_->linkage_body : dofs_->axle_body[i], d->qfrc_applied);
-
-        // rolling resistance: a road moment against the spin, f_r F_z times the loaded radius
+        // tyre force at the contact point on the wheel, with the rolling-resistance moment (a
+        // road moment against the spin, f_r F_z times the loaded radius); the aligning moment
+        // acts on the steered linkage at the front, on the wheel (and so the axle) at the rear
         const double rolling_moment = -tyre.similarity.rolling_resistance * fz * loaded_radius *
                                       std::tanh(k.rolling_velocity / 0.05);
-        const Vec3 rolling = rolling_moment * spin_axis;
-        mj_applyFT(m, d, zero.data(), rolling.data(), centre.data(), wheel, d->qfrc_applied);
+        const Vec3 force = f.longitudinal * heading + f.lateral * lateral + fz * up;
+        Vec3 torque = rolling_moment * spin_axis;
+        if (i >= 2) torque += f.aligning_moment * up;
+        mj_applyFT(m, d, force.data(), torque.data(), contact.data(), wheel, d->qfrc_applied);
+        if (i < 2) {
+            const Vec3 aligning = f.aligning_moment * up;
+            const Vec3 zero = Vec3::Zero();
+            mj_applyFT(m, d, zero.data(), aligning.data(), contact.data(), dofs_->linkage_body,
+                       d->qfrc_applied);
+        }
         energy_.rolling_resistance_power -= rolling_moment * spin;
 
         // drive torque between axle and wheel

@@ -94,6 +94,8 @@ public:
     Vec3 velocity() const;
     /// Horizontal position of the front-axle centre [m, world].
     Vec3 front_axle_position() const;
+    /// The same at the start of the last step: no kinematics refresh, for per-step controllers.
+    const Vec3& front_axle_position_at_step_start() const { return front_axle_at_step_start_; }
     double frame_torsion() const;  ///< front vs rear frame half [rad]
     TruckEnergy energy() const { return energy_; }
     const TruckParameters& parameters() const { return parameters_; }
@@ -127,8 +129,7 @@ private:
     TruckEnergy energy_;
     Vec3 tank_velocity_before_ = Vec3::Zero();          // at the start of the last step
     Vec3 tank_angular_velocity_before_ = Vec3::Zero();
-    Vec3 tank_acceleration_ = Vec3::Zero();             // mean over the last step
-    Vec3 tank_angular_acceleration_ = Vec3::Zero();
+    Vec3 front_axle_at_step_start_ = Vec3::Zero();
     mutable bool kinematics_stale_ = true;
 };
 
