@@ -128,6 +128,8 @@ void Truck::set_speed(double speed) {
         const double deflection = 0.5 * loads[i < 2 ? 0 : 1] / axle.tyre.vertical_stiffness;
         data_->qvel[dofs_->spin_dof[i]] = speed / (axle.tyre.unloaded_radius - deflection);
         tyres_[i]->reset(ContactKinematics{speed, 0.0, speed, controls_.road_friction});
+        wheels_[i].normal_force = wheels_[i].static_normal_force;
+        wheels_[i].longitudinal_velocity = speed;
     }
     mj_forward(model_, data_);
     tank_velocity_before_ = body_velocity(model_, data_, dofs_->tank_body).second;
