@@ -1,0 +1,127 @@
+// DEM benchmark: a settled bed in a closed 1.0 x 0.5 x 0.5 m box, the case of
+// shared/peer-bench/liggghts (in.prep, in.bench): spheres r = 5 mm, rho = 2500 kg/m^3 on a
+// jittered simple-cubic lattice (12.5 mm), Hertz-Mindlin with tangential history, e = 0.5,
+// mu = 0.5, E = 5 MPa, nu = 0.3; settled at dt = 5e-5 s, timed at dt = 1e-5 s.
+// Prints microseconds per particle-step (loop wall time / (particles x steps)) and stage shares.
+#include "cargodyn/cargo/particle_cargo.hpp"
+#include "cargodyn/geometry/tank_builders.hpp"
+#include "cargodyn/io/checkpoint.hpp"
+
+#include <benchmark/benchmark.h>
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+
+namespace {
+
+using namespace cargodyn;
+
+dem::DemConfig bench_config() {
+    dem::Material m;
+    m.density = 2500.0;
+    m.young_modulus = 5e6;
+    m.poisson_ratio = 0.3;
+    m.restitution = 0.5;
+    m.friction = m.wall_friction = 0.5;
+    dem::DemConfig c;
+    c.materials = {m};
+    c.law = "hertz_mindlin";
+    c.skin = 0.002;  // as LIGGGHTS "neighbor 0.002 bin"
+    return c;
+}
+
+/// The lattice of in.prep: layers of 80 x 40 sites, plus a partial layer of 800.
+particles::ParticleSet bench_lattice(int layers) {
+    particles::ParticleSet set;
+    std::mt19937_64 rng(15485863);
+    std::uniform_real_distribution<double> jitter(-0.001, 0.001);
+    const Vec3 corner(-0.5, -0.25, -0.25);  // the tank is centred on the origin
+    auto add = [&](int i, int j, int k) {
+        const Vec3 p = corner + 0.0125 * Vec3(i + 0.5, j + 0.5, k + 0.5);
+        set.add(p + Vec3(jitter(rng), jitter(rng), jitter(rng)), 0.005, 2500.0);
+    };
+    for (int k = 0; k < layers; ++k)
+        for (int j = 0; j < 40; ++j)
+            for (int i = 0; i < 80; ++i) add(i, j, k);
+    for (int j = 0; j < 40; ++j)
+        for (int i = 0; i < 20; ++i) add(i, j, layers);
+    return set;
+}
+
+std::filesystem::path cache_dir() {
+    const char* home = std::getenv("HOME");
+    auto dir = std::filesystem::path(home ? home : "/tmp") / ".cache" / "cargodyn-bench";
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+/// The settled bed, cached on disk (settling 100k spheres takes minutes).
+cargo::ParticleCargo settled_bed(int layers, int settle_steps) {
+    const auto tank = geometry::make_box_tank(1.0, 0.5, 0.5, 1, 0.0);
+    const auto file = cache_dir() / fmt::format("bed_{}_{}.ckpt", layers, settle_steps);
+    if (std::filesystem::exists(file)) {
+        auto c = io::read_checkpoint(file);
+        cargo::ParticleCargo cargo(tank, c.particles, bench_config(), 1e-5);
+        io::restore_checkpoint(cargo, std::move(c));
+        return cargo;
+    }
+    cargo::ParticleCargo cargo(tank, bench_lattice(layers), bench_config(), 5e-5);
+    const auto rest = [](double) { return TankMotion{}; };
+    cargo.advance(settle_steps * 5e-5, rest);
+    io::write_checkpoint(file, cargo, "bench bed");
+    auto c = io::read_checkpoint(file);
+    cargo::ParticleCargo timed(tank, c.particles, bench_config(), 1e-5);
+    io::restore_checkpoint(timed, std::move(c));
+    return timed;
+}
+
+void settled_bed_benchmark(benchmark::State& state) {
+    const int particles_k = static_cast<int>(state.range(0));
+    const int threads = static_cast<int>(state.range(1));
+    const int layers = particles_k == 20 ? 6 : 31;
+    const int settle_steps = particles_k == 20 ? 10000 : 14000;
+    const int steps = particles_k == 20 ? 2000 : 600;
+    omp_set_num_threads(threads);
+    auto bed = settled_bed(layers, settle_steps);
+    const auto rest = [](double) { return TankMotion{}; };
+    const double n = static_cast<double>(bed.particles().size());
+    double seconds = 0.0, particle_steps = 0.0;
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        bed.advance(bed.time() + steps * 1e-5, rest);
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        state.SetIterationTime(s);
+        seconds += s;
+        particle_steps += n * steps;
+    }
+    state.counters["particles"] = n;
+    state.counters["us_per_particle_step"] = seconds / particle_steps * 1e6;
+    state.counters["contacts_per_particle"] = 2.0 * bed.dem().contact_count() / n;
+    double total = 0.0;
+    for (double s : bed.dem().stage_seconds()) total += s;
+    const auto share = [&](dem::Stage s) { return bed.dem().stage_seconds()[static_cast<int>(s)] / total; };
+    state.counters["share_neighbors"] = share(dem::Stage::update_neighbors);
+    state.counters["share_pair_forces"] = share(dem::Stage::pair_forces);
+    state.counters["share_wall_forces"] = share(dem::Stage::wall_forces);
+    state.counters["share_integration"] = share(dem::Stage::integrate_first_half) +
+                                          share(dem::Stage::integrate_second_half) +
+                                          share(dem::Stage::body_forces);
+    state.counters["share_check"] = share(dem::Stage::check);
+}
+
+}  // namespace
+
+BENCHMARK(settled_bed_benchmark)
+    ->ArgsProduct({{20, 100}, {1, 2}})
+    ->ArgNames({"kparticles", "threads"})
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->Repetitions(2)
+    ->ReportAggregatesOnly(false);
+
+BENCHMARK_MAIN();
