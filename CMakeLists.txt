@@ -61,6 +61,7 @@ cargodyn_library(cargodyn_geometry geometry DEPS cargodyn_core)
 cargodyn_library(cargodyn_dem dem DEPS cargodyn_particles cargodyn_geometry)
 cargodyn_library(cargodyn_sph sph DEPS cargodyn_particles cargodyn_geometry)
 cargodyn_library(cargodyn_cargo cargo DEPS cargodyn_dem cargodyn_sph)
+cargodyn_library(cargodyn_cosim cosim DEPS cargodyn_cargo)
 cargodyn_library(cargodyn_io io EXCLUDE ${io_base_files} DEPS cargodyn_io_base cargodyn_cargo)
 cargodyn_library(cargodyn_scenario scenario EXCLUDE ${toml_files} "vehicle_.*"
   DEPS cargodyn_toml cargodyn_cargo)
