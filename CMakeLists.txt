@@ -70,7 +70,6 @@ add_executable(cargodyn ${PROJECT_SOURCE_DIR}/apps/cargodyn/main.cpp)
 file(GLOB app_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/cargodyn/*.cpp)
 target_sources(cargodyn PRIVATE ${app_sources})
 target_link_libraries(cargodyn PRIVATE cargodyn_scenario cargodyn_io CLI11::CLI11)
-# The vehicle subsystem (MuJoCo) is added by vehicle/CMakeLists.txt once it exists.
 target_compile_definitions(cargodyn PRIVATE
   CARGODYN_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
@@ -79,7 +78,5 @@ add_subdirectory(tests)
 add_subdirectory(bench)
 
 # The vehicle side (MuJoCo truck, tyres, driver, manoeuvres): its libraries and tests.
-option(CARGODYN_VEHICLE "build the vehicle side" ON)
-if(CARGODYN_VEHICLE)
-  include(${PROJECT_SOURCE_DIR}/cmake/vehicle.cmake OPTIONAL)
-endif()
+include(${PROJECT_SOURCE_DIR}/cmake/vehicle.cmake)
+target_link_libraries(cargodyn PRIVATE cargodyn_vehicle_scenario cargodyn_cosim)

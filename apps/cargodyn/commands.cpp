@@ -6,6 +6,7 @@
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/scenario/describe.hpp"
 #include "cargodyn/scenario/load_scenario.hpp"
+#include "cargodyn/scenario/vehicle_run.hpp"
 
 #include <fmt/core.h>
 #include <omp.h>
@@ -23,9 +24,10 @@ scenario::Scenario load(const std::filesystem::path& file, const CommonOptions& 
 }
 
 void require_cargo_run(const scenario::Scenario& s) {
-    if (s.has_vehicle)
+    if (s.has_vehicle && !s.has_cargo)
         throw ScenarioError(fmt::format(
-            "{}: coupled vehicle runs ([vehicle] + [manoeuvre]) are not available in this build",
+            "{}: the scenario has a vehicle but no particle cargo ([tank] + [cargo]); there is "
+            "nothing to settle",
             s.file.string()));
 }
 
@@ -48,10 +50,11 @@ void in_run_directory(const std::filesystem::path& out, Body&& body) {
 
 int check(const std::filesystem::path& file, const CommonOptions& options) {
     const auto s = load(file, options);
-    if (!s.has_vehicle) {
+    if (s.has_cargo) {
         make_tank(s);  // the mesh must be closed and oriented
         (void)time_step(s);
     }
+    if (s.has_vehicle) (void)scenario::load_vehicle_scenario(file);
     fmt::print("{}: ok\n{}\n", file.string(), scenario::describe(s));
     return 0;
 }
@@ -71,7 +74,18 @@ int settle(const std::filesystem::path& file, const std::filesystem::path& out,
 int run(const std::filesystem::path& file, const std::filesystem::path& out,
         const CommonOptions& options) {
     const auto s = load(file, options);
-    require_cargo_run(s);
+    if (s.has_vehicle && !s.has_cargo) {  // the truck alone, with its rigid cargo
+        const auto vehicle = scenario::load_vehicle_scenario(file);
+        in_run_directory(out, [&](io::RunDirectory& dir) {
+            scenario::run_vehicle_scenario(vehicle, dir.temporary(), options.quiet);
+        });
+        if (!options.quiet) fmt::print("results in {}\n", out.string());
+        return 0;
+    }
+    if (s.has_vehicle)
+        throw ScenarioError(fmt::format("{}: coupled runs of a vehicle with a particle cargo are "
+                                        "not available yet",
+                                        file.string()));
     RunReport report;
     in_run_directory(out, [&](io::RunDirectory& dir) {
         auto settled = make_settled_cargo(s, options.quiet);

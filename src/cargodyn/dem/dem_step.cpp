@@ -68,7 +68,8 @@ DemStep::DemStep(const DemConfig& config, const geometry::TriangleMesh& mesh,
                  const ParticleSet& set)
     : config_(config),
       law_(make_contact_law(config.law, config.materials)),
-      walls_(mesh, std::max(max_radius(set), 1e-12)),
+      // wall queries at list rebuilds use radius + skin (near_wall_)
+      walls_(mesh, std::max(max_radius(set), 1e-12) + skin_of(config, max_radius(set))),
       grid_(make_grid(config, mesh, std::max(max_radius(set), 1e-12),
                       skin_of(config, max_radius(set)))) {}
 
@@ -80,8 +81,7 @@ void DemStep::prime(ParticleSet& set, const FrameLoads& loads, double damping_ra
 void DemStep::step(ParticleSet& set, const FrameLoads& loads, double dt, double damping_rate) {
     {
         StageTimer t(stage_seconds_, Stage::integrate_first_half);
-        integrate_velocity_half(set, dt);
-        integrate_positions(set, dt);
+        integrate_first_half(set, dt);
     }
     {
         StageTimer t(stage_seconds_, Stage::update_neighbors);
@@ -122,10 +122,14 @@ void DemStep::integrate_velocity_half(ParticleSet& set, double dt) {
     }
 }
 
-void DemStep::integrate_positions(ParticleSet& set, double dt) {
+void DemStep::integrate_first_half(ParticleSet& set, double dt) {
     const std::size_t n = set.size();
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) set.x[i] += dt * set.v[i];
+    for (std::size_t i = 0; i < n; ++i) {
+        set.v[i] += (0.5 * dt / set.mass[i]) * set.force[i];
+        set.omega[i] += (0.5 * dt / set.inertia[i]) * set.torque[i];
+        set.x[i] += dt * set.v[i];
+    }
 }
 
 void DemStep::update_neighbors(ParticleSet& set) {
@@ -146,6 +150,15 @@ void DemStep::rebuild_list(const ParticleSet& set, std::span<const Vec3> x,
     pair_force_.assign(slots, Vec3::Zero());
     pair_torque_.assign(slots, Vec3::Zero());
     pair_roll_.assign(slots, Vec3::Zero());
+
+    // a particle farther than radius + skin from every wall cannot touch one before the next
+    // rebuild (it moves less than skin / 2 until then): skip its wall query until then
+    near_wall_.resize(set.size());
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        geometry::WallContact c[8];
+        near_wall_[i] = walls_.find_contacts(x[i], set.radius[i] + grid_.skin(), c, 8) > 0;
+    }
 
     std::vector<std::uint32_t> index_of_id(set.size());
     for (std::uint32_t i = 0; i < set.size(); ++i) index_of_id[set.id[i]] = i;
@@ -271,6 +284,12 @@ void DemStep::add_wall_forces(ParticleSet& set, const Table& table, double dt) {
 
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
+        if (!near_wall_[i]) {
+            set.wall_history[i].count = 0;
+            wall_force_[i].setZero();
+            wall_moment_[i].setZero();
+            continue;
+        }
         constexpr int max_contacts = 8;
         geometry::WallContact contacts[max_contacts];
         const int found = walls_.find_contacts(set.x[i], set.radius[i], contacts, max_contacts);

@@ -90,7 +90,7 @@ private:
     void compute_forces(particles::ParticleSet& set, const FrameLoads& loads, double dt,
                         double damping_rate);
     void integrate_velocity_half(particles::ParticleSet& set, double dt);
-    void integrate_positions(particles::ParticleSet& set, double dt);
+    void integrate_first_half(particles::ParticleSet& set, double dt);
     void update_neighbors(particles::ParticleSet& set);
     void rebuild_list(const particles::ParticleSet& set, std::span<const Vec3> x,
                       const std::vector<PairHistoryEntry>& history);
@@ -117,6 +117,7 @@ private:
     std::vector<Vec3> wall_force_;   ///< force of the particle on the walls [N]
     std::vector<Vec3> wall_moment_;  ///< its moment about the tank-frame origin [N m]
     std::vector<double> overlap_;    ///< largest overlap of the particle [m]
+    std::vector<std::uint8_t> near_wall_;  ///< within radius + skin of a wall at the last rebuild
 
     Wrench wall_wrench_;
     double max_overlap_ = 0.0;

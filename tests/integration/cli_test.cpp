@@ -1,0 +1,179 @@
+// The cargodyn program end to end: a small run produces every result file; bad scenarios stop
+// with a clear message, their exit code, and no result folder (nor a temporary one) left behind.
+#include "cargodyn/geometry/stl.hpp"
+#include "cargodyn/geometry/tank_builders.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace cargodyn {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+    int exit_code;
+    std::string output;
+};
+
+Result run_cli(const std::string& args) {
+    const std::string command = std::string(CARGODYN_BINARY) + " " + args + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string out;
+    char buffer[4096];
+    while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+    const int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("cargodyn-cli-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    fs::path write(const std::string& name, const std::string& text) const {
+        std::ofstream(dir_ / name) << text;
+        return dir_ / name;
+    }
+    /// A tiny valid scenario; `replace` edits one line of it.
+    std::string scenario(const std::string& from = "", const std::string& to = "") const {
+        std::string s = R"([run]
+name = "tiny"
+duration = 0.05
+[tank]
+shape = "box"
+length = 0.1
+width = 0.06
+height = 0.06
+[cargo]
+model = "granular"
+fill_fraction = 0.4
+[cargo.granular]
+radius = 0.005
+density = 2500.0
+law = "hertz_mindlin"
+young_modulus = 5e6
+[settling]
+max_time = 0.3
+[motion]
+kind = "constant_acceleration"
+acceleration = [-3.0, 0.0, 0.0]
+[output]
+frames_per_second = 40.0
+samples_per_second = 500.0
+)";
+        if (!from.empty()) {
+            const auto at = s.find(from);
+            EXPECT_NE(at, std::string::npos) << from;
+            s.replace(at, from.size(), to);
+        }
+        return s;
+    }
+    /// No result folder and no temporary sibling of it.
+    void expect_nothing_left(const fs::path& out) const {
+        EXPECT_FALSE(fs::exists(out)) << out;
+        for (const auto& e : fs::directory_iterator(dir_))
+            EXPECT_EQ(e.path().filename().string().find("out"), std::string::npos) << e.path();
+    }
+    fs::path dir_;
+};
+
+TEST_F(Cli, RunWritesEveryResult) {
+    const auto file = write("tiny.toml", scenario());
+    const auto out = dir_ / "out";
+    const Result r = run_cli("run -q " + file.string() + " -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* name : {"timeseries.csv", "summary.json", "settle.json", "settled.ckpt",
+                             "final.ckpt", "tank.vtp", "particles.pvd",
+                             "particles/frame_00000.vtp", "figures/cargo_force.png"})
+        EXPECT_TRUE(fs::exists(out / name)) << name;
+    std::ifstream csv(out / "timeseries.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_NE(header.find("force_world_x [N]"), std::string::npos) << header;
+    EXPECT_NE(header.find("time [s]"), std::string::npos);
+
+    // a second run from the settled checkpoint does not settle again
+    const auto again = write("again.toml", scenario("fill_fraction = 0.4", "fill_fraction = 0.4\ncheckpoint = \"out/settled.ckpt\""));
+    const Result r2 = run_cli("run -q " + again.string() + " -o " + (dir_ / "out2").string());
+    ASSERT_EQ(r2.exit_code, 0) << r2.output;
+    std::ifstream summary(dir_ / "out2" / "summary.json");
+    std::stringstream text;
+    text << summary.rdbuf();
+    EXPECT_NE(text.str().find("\"from_checkpoint\": true"), std::string::npos) << text.str();
+}
+
+TEST_F(Cli, CheckValidatesWithoutRunning) {
+    const auto file = write("tiny.toml", scenario());
+    const Result r = run_cli("check " + file.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("ok"), std::string::npos);
+}
+
+struct BadCase {
+    const char* name;
+    const char* from;
+    const char* to;
+    int exit_code;
+    const char* message;  // must appear in the error
+};
+
+class BadScenario : public Cli, public ::testing::WithParamInterface<BadCase> {};
+
+TEST_P(BadScenario, StopsWithItsErrorAndLeavesNothing) {
+    const BadCase c = GetParam();
+    const auto file = write("bad.toml", scenario(c.from, c.to));
+    const auto out = dir_ / "out";
+    const Result r = run_cli("run -q " + file.string() + " -o " + out.string());
+    EXPECT_EQ(r.exit_code, c.exit_code) << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("bad.toml"), std::string::npos) << "names the file: " << r.output;
+    expect_nothing_left(out);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cli, BadScenario,
+    ::testing::Values(
+        BadCase{"unknown_key", "radius = 0.005", "radus = 0.005", 2, "radus"},
+        BadCase{"wrong_type", "radius = 0.005", "radius = \"big\"", 2, "cargo.granular.radius"},
+        BadCase{"negative_radius", "radius = 0.005", "radius = -0.005", 2, "cargo.granular.radius"},
+        BadCase{"missing_mesh", "shape = \"box\"\nlength = 0.1\nwidth = 0.06\nheight = 0.06",
+                "shape = \"stl\"\nmesh = \"no_such_tank.stl\"", 2, "no_such_tank.stl"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST_F(Cli, NonClosedStlIsRejected) {
+    auto mesh = geometry::make_box_tank(0.1, 0.06, 0.06, 1, 0.0);
+    mesh.triangles.pop_back();
+    mesh.region.pop_back();
+    geometry::write_stl(dir_ / "open.stl", mesh, geometry::StlFormat::binary);
+    const auto file = write("bad.toml", scenario("shape = \"box\"\nlength = 0.1\nwidth = 0.06\nheight = 0.06",
+                                                 "shape = \"stl\"\nmesh = \"open.stl\""));
+    const auto out = dir_ / "out";
+    const Result r = run_cli("run -q " + file.string() + " -o " + out.string());
+    EXPECT_EQ(r.exit_code, 6) << r.output;
+    EXPECT_NE(r.output.find("open.stl"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("not closed"), std::string::npos) << r.output;
+    expect_nothing_left(out);
+}
+
+TEST_F(Cli, ExistingResultFolderIsNotOverwritten) {
+    const auto file = write("tiny.toml", scenario());
+    fs::create_directories(dir_ / "out");
+    const Result r = run_cli("run -q " + file.string() + " -o " + (dir_ / "out").string());
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("exists"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace cargodyn
