@@ -1,0 +1,78 @@
+#include "cargodyn/cargo/liquid_cargo.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cargodyn::cargo {
+
+LiquidCargo::LiquidCargo(geometry::TriangleMesh tank, LiquidFill fill, sph::SphConfig config,
+                         Vec3 gravity_world)
+    : tank_(std::move(tank)),
+      set_(std::move(fill.particles)),
+      fluid_(std::move(fill.fluid)),
+      surface_height_(std::move(fill.surface_height)),
+      sph_(config, tank_),
+      gravity_world_(gravity_world) {}
+
+Wrench LiquidCargo::advance(double t_end, const MotionFunction& motion, double damping_rate) {
+    const auto loads = [&](double t) { return make_frame_loads(motion(t), gravity_world_); };
+    if (!primed_ || damping_rate != primed_damping_) {
+        sph_.prime(set_, fluid_, loads(time_), damping_rate);
+        primed_ = true;
+        primed_damping_ = damping_rate;
+    }
+    const double start = time_;
+    const double span = t_end - start;
+    if (span <= 0.0) return sph_.wall_wrench();
+
+    Wrench sum;
+    bool last = false;
+    while (!last) {
+        const double remaining = t_end - time_;
+        double dt = sph_.stable_time_step();
+        if (max_dt_ > 0.0) dt = std::min(dt, max_dt_);
+        if (dt >= remaining * (1.0 - 1e-9)) {
+            dt = remaining;
+            last = true;
+        } else if (dt > 0.5 * remaining) {
+            dt = 0.5 * remaining;  // two equal steps rather than one and a sliver
+        }
+        const double t_next = last ? t_end : time_ + dt;
+        sph_.step(set_, fluid_, loads(time_ + 0.5 * dt), loads(t_next), dt, damping_rate);
+        sum.force += dt * sph_.step_wall_wrench().force;
+        sum.torque += dt * sph_.step_wall_wrench().torque;
+        time_ = t_next;
+        last_dt_ = dt;
+        ++steps_;
+    }
+    return {sum.force / span, sum.torque / span};
+}
+
+SettlingResult settle(LiquidCargo& cargo, const SettlingParams& params,
+                      const std::function<void(double)>& on_sample) {
+    const auto at_rest = [](double) { return TankMotion{}; };
+    const auto box = geometry::bounding_box(cargo.tank());
+    const double scale = particles::total_mass(cargo.particles()) * cargo.gravity_world().norm() *
+                         (box.max.z() - box.min.z());
+
+    SettlingResult result;
+    double previous = particles::kinetic_energy(cargo.particles());
+    const double start = cargo.time();
+    while (cargo.time() - start < params.max_time) {
+        cargo.advance(cargo.time() + params.sample_interval, at_rest, params.damping_rate);
+        const double energy = particles::kinetic_energy(cargo.particles());
+        result.energy_rate = std::abs(energy - previous) / params.sample_interval / scale;
+        previous = energy;
+        result.time = cargo.time() - start;
+        if (on_sample) on_sample(result.time);
+        if (result.time >= params.min_time && result.energy_rate < params.energy_rate_threshold) {
+            result.converged = true;
+            break;
+        }
+    }
+    result.kinetic_energy = previous;
+    cargo.set_time(0.0);
+    return result;
+}
+
+}  // namespace cargodyn::cargo

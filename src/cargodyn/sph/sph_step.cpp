@@ -1,0 +1,369 @@
+#include "cargodyn/sph/sph_step.hpp"
+
+#include "cargodyn/core/error.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace cargodyn::sph {
+
+using particles::ParticleSet;
+
+const char* stage_name(Stage stage) {
+    switch (stage) {
+        case Stage::update_neighbors: return "update_neighbors";
+        case Stage::pair_rates: return "pair_rates";
+        case Stage::wall_forces: return "wall_forces";
+        case Stage::body_forces: return "body_forces";
+        case Stage::integrate: return "integrate";
+        case Stage::check: return "check";
+        case Stage::count: break;
+    }
+    return "?";
+}
+
+void SphConfig::validate() const {
+    auto require = [](bool ok, const char* key, double value, const char* expected) {
+        if (!ok)
+            throw SimulationError(
+                fmt::format("SPH: {} = {} is out of range, expected {}", key, value, expected));
+    };
+    require(spacing > 0.0 && std::isfinite(spacing), "spacing", spacing, "> 0 m");
+    require(density > 0.0, "density", density, "> 0 kg/m^3");
+    require(speed_of_sound > 0.0, "speed_of_sound", speed_of_sound, "> 0 m/s");
+    require(gamma >= 1.0, "gamma", gamma, ">= 1");
+    require(smoothing_ratio >= 1.0 && smoothing_ratio <= 2.5, "smoothing_ratio", smoothing_ratio,
+            "in [1, 2.5]");
+    require(artificial_viscosity >= 0.0, "artificial_viscosity", artificial_viscosity, ">= 0");
+    require(kinematic_viscosity >= 0.0, "kinematic_viscosity", kinematic_viscosity, ">= 0 m^2/s");
+    require(density_diffusion >= 0.0 && density_diffusion <= 1.0, "density_diffusion",
+            density_diffusion, "in [0, 1]");
+    require(courant > 0.0 && courant <= 0.5, "courant", courant, "in (0, 0.5]");
+    require(wall_stiffness_factor > 0.0, "wall_stiffness_factor", wall_stiffness_factor, "> 0");
+    require(wall_damping_ratio >= 0.0, "wall_damping_ratio", wall_damping_ratio, ">= 0");
+    require(skin_fraction > 0.0 && skin_fraction <= 1.0, "skin_fraction", skin_fraction,
+            "in (0, 1]");
+    if (wall != PenaltyWall::keyword)
+        throw SimulationError(
+            fmt::format("SPH: unknown wall method '{}', expected '{}'", wall, PenaltyWall::keyword));
+}
+
+namespace {
+
+particles::NeighborGrid make_grid(const SphConfig& c, const geometry::TriangleMesh& mesh,
+                                  double support) {
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
+    Vec3 hi = -lo;
+    for (const Vec3& p : mesh.vertices) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const double margin = c.domain_margin > 0.0 ? c.domain_margin : support;
+    return {lo - Vec3::Constant(margin), hi + Vec3::Constant(margin), 0.5 * support,
+            c.skin_fraction * support};
+}
+
+/// Times a stage into its slot on destruction.
+class StageTimer {
+public:
+    StageTimer(std::array<double, static_cast<int>(Stage::count)>& slots, Stage s)
+        : slot_(slots[static_cast<int>(s)]), start_(std::chrono::steady_clock::now()) {}
+    ~StageTimer() {
+        slot_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+
+private:
+    double& slot_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+const SphConfig& validated(const SphConfig& c) {
+    c.validate();
+    return c;
+}
+
+}  // namespace
+
+SphStep::SphStep(const SphConfig& config, const geometry::TriangleMesh& mesh)
+    : config_(validated(config)),
+      kernel_(make_kernel(config.kernel, config.smoothing_length())),
+      eos_{config.density, config.speed_of_sound, config.gamma},
+      wall_(PenaltyWall::make(config.spacing, config.density, config.speed_of_sound,
+                              config.wall_stiffness_factor, config.wall_damping_ratio)),
+      walls_(mesh, wall_.radius),
+      grid_(make_grid(config, mesh, support_radius(kernel_))) {}
+
+void SphStep::prime(ParticleSet& set, FluidState& fluid, const FrameLoads& loads,
+                    double damping_rate) {
+    if (fluid.size() != set.size())
+        throw SimulationError(fmt::format(
+            "SPH: the fluid state has {} densities for {} particles", fluid.size(), set.size()));
+    const double range = 0.5 * support_radius(kernel_);
+    std::fill(set.radius.begin(), set.radius.end(), range);
+    evaluate(set, fluid, loads, damping_rate, true);
+}
+
+void SphStep::step(ParticleSet& set, FluidState& fluid, const FrameLoads& mid,
+                   const FrameLoads& end, double dt, double damping_rate) {
+    const std::size_t n = set.size();
+    x0_.resize(n), v0_.resize(n), rho0_.resize(n);
+    const double half = 0.5 * dt;
+
+    // predictor: half a step with the rates of the start state (sph.md, eq. 10)
+    {
+        StageTimer t(stage_seconds_, Stage::integrate);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            x0_[i] = set.x[i], v0_[i] = set.v[i], rho0_[i] = fluid.density[i];
+            set.x[i] += half * set.v[i];
+            set.v[i] += half * acc_[i];
+            fluid.density[i] += half * drho_[i];
+        }
+    }
+
+    // midpoint rates; their wall wrench is the step's
+    evaluate(set, fluid, mid, damping_rate, false);
+    step_wrench_ = wrench_;
+
+    // corrector and final extrapolation phi^{n+1} = 2 phi^{n+1/2} - phi^n (sph.md, eq. 11)
+    {
+        StageTimer t(stage_seconds_, Stage::integrate);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3 v_half = v0_[i] + half * acc_[i];
+            set.x[i] = x0_[i] + dt * v_half;
+            set.v[i] = v0_[i] + dt * acc_[i];
+            fluid.density[i] = rho0_[i] + dt * drho_[i];
+        }
+    }
+
+    // rates of the end state: the next predictor and the next step size
+    evaluate(set, fluid, end, damping_rate, true);
+    StageTimer t(stage_seconds_, Stage::check);
+    check(set, fluid, Stage::integrate);
+}
+
+void SphStep::evaluate(ParticleSet& set, FluidState& fluid, const FrameLoads& loads,
+                       double damping_rate, bool may_sort) {
+    {
+        StageTimer t(stage_seconds_, Stage::update_neighbors);
+        update_neighbors(set, fluid, may_sort);
+    }
+    const Vec3 g_eff = loads.gravity_tank - loads.acceleration_tank;
+    {
+        StageTimer t(stage_seconds_, Stage::pair_rates);
+        std::visit([&](const auto& k) { pair_rates(set, fluid, k, g_eff); }, kernel_);
+    }
+    {
+        StageTimer t(stage_seconds_, Stage::wall_forces);
+        wall_forces(set);
+    }
+    {
+        StageTimer t(stage_seconds_, Stage::body_forces);
+        body_forces(set, loads, damping_rate);
+    }
+    ++evaluations_;
+}
+
+void SphStep::update_neighbors(ParticleSet& set, FluidState& fluid, bool may_sort) {
+    if (!grid_.needs_rebuild(set.x)) return;
+    if (may_sort) {
+        const auto order = grid_.cell_order(set.x);
+        permute(set, fluid, order);
+    }
+    grid_.build(set.x, set.radius);
+    const std::size_t slots = grid_.pair_count();
+    slot_momentum_.resize(slots);
+    slot_velocity_.resize(slots);
+    slot_diffusion_.resize(slots);
+}
+
+template <class K>
+void SphStep::pair_rates(const ParticleSet& set, const FluidState& fluid, const K& kernel,
+                         const Vec3& g_eff) {
+    const std::size_t n = set.size();
+    const auto offsets = grid_.offsets();
+    const auto partner = grid_.partner();
+    const auto owner = grid_.owner();
+    const auto reverse_offsets = grid_.reverse_offsets();
+    const auto reverse_slots = grid_.reverse_slots();
+    const Vec3* x = set.x.data();
+    const Vec3* v = set.v.data();
+    const double* rho = fluid.density.data();
+    const double* mass = set.mass.data();
+    const std::uint16_t* region = set.material.data();
+
+    pressure_.resize(n);
+    acc_.resize(n);
+    drho_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) pressure_[i] = eos_.pressure(rho[i]);
+    const double* p = pressure_.data();
+
+    const double h = kernel.smoothing_length;
+    const double support2 = kernel.support_radius * kernel.support_radius;
+    const double eta2 = 0.01 * h * h;
+    const double c0 = eos_.speed_of_sound;
+    const double alpha = config_.artificial_viscosity;
+    const double nu = config_.kinematic_viscosity;
+    const double diffusion = 2.0 * config_.density_diffusion * h * c0;
+    const Vec3 hydrostatic = eos_.reference_density * g_eff / (c0 * c0);  // sph.md, eq. 8
+    double max_mu = 0.0;
+
+    // one evaluation per pair slot (sph.md, eqs. 3-8)
+#pragma omp parallel for schedule(dynamic, 128) reduction(max : max_mu)
+    for (std::size_t i = 0; i < n; ++i) {
+        const double pi_term = p[i] / (rho[i] * rho[i]);
+        for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s) {
+            const std::uint32_t j = partner[s];
+            const Vec3 r = x[i] - x[j];
+            const double r2 = r.squaredNorm();
+            if (r2 >= support2 || region[i] != region[j]) {
+                slot_momentum_[s].setZero();
+                slot_velocity_[s] = 0.0;
+                slot_diffusion_[s] = 0.0;
+                continue;
+            }
+            const double f = kernel.gradient_factor(std::sqrt(r2));  // grad_i W_ij = f r
+            const Vec3 vij = v[i] - v[j];
+            const double vr = vij.dot(r);
+            const double mu = h * vr / (r2 + eta2);
+            max_mu = std::max(max_mu, std::abs(mu));
+
+            // pressure and Monaghan artificial viscosity, eqs. 4-5
+            double coefficient = pi_term + p[j] / (rho[j] * rho[j]);
+            if (vr < 0.0) coefficient -= alpha * c0 * mu / (0.5 * (rho[i] + rho[j]));
+            Vec3 g = (coefficient * f) * r;
+
+            // laminar viscosity, eq. 6 (Morris 1997 in the form of Lo & Shao 2002)
+            if (nu > 0.0) g -= (4.0 * nu * f * r2 / ((rho[i] + rho[j]) * (r2 + eta2))) * vij;
+            slot_momentum_[s] = g;
+
+            // continuity, eq. 3, and delta-SPH diffusion with the hydrostatic part removed, eq. 8
+            slot_velocity_[s] = f * vr;
+            const double rho_ji = rho[j] - rho[i] + hydrostatic.dot(r);
+            slot_diffusion_[s] = diffusion * rho_ji * f;
+        }
+    }
+    max_mu_ = max_mu;
+
+    // gather: owned slots and slots in which i is the partner
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec3 a = Vec3::Zero();
+        double d = 0.0;
+        for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s) {
+            const std::uint32_t j = partner[s];
+            a -= mass[j] * slot_momentum_[s];
+            d += mass[j] * slot_velocity_[s] - mass[j] / rho[j] * slot_diffusion_[s];
+        }
+        for (std::uint32_t k = reverse_offsets[i]; k < reverse_offsets[i + 1]; ++k) {
+            const std::uint32_t s = reverse_slots[k];
+            const std::uint32_t o = owner[s];
+            a += mass[o] * slot_momentum_[s];
+            d += mass[o] * slot_velocity_[s] + mass[o] / rho[o] * slot_diffusion_[s];
+        }
+        acc_[i] = a;
+        drho_[i] = d;
+    }
+}
+
+void SphStep::wall_forces(const ParticleSet& set) {
+    const std::size_t n = set.size();
+    wall_force_.resize(n);
+    wall_moment_.resize(n);
+    std::size_t touching = 0;
+
+    // penalty contact with the tank mesh, sph_walls.md eq. 1
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : touching)
+    for (std::size_t i = 0; i < n; ++i) {
+        constexpr int max_contacts = 8;
+        geometry::WallContact contacts[max_contacts];
+        const int found = walls_.find_contacts(set.x[i], wall_.radius, contacts, max_contacts);
+        Vec3 on_wall = Vec3::Zero(), moment = Vec3::Zero();
+        for (int c = 0; c < found; ++c) {
+            const geometry::WallContact& k = contacts[c];
+            if (k.overlap <= 0.0) continue;
+            const Vec3 f = wall_.force(k.overlap, set.v[i].dot(k.normal)) * k.normal;
+            on_wall -= f;
+            moment -= k.point.cross(f);
+        }
+        if (found > 0) ++touching;
+        acc_[i] -= on_wall / set.mass[i];
+        wall_force_[i] = on_wall;
+        wall_moment_[i] = moment;
+    }
+    wall_contacts_ = touching;
+
+    // fixed-order sums: the same bits for any thread count
+    Wrench w;
+    for (std::size_t i = 0; i < n; ++i) {
+        w.force += wall_force_[i];
+        w.torque += wall_moment_[i];
+    }
+    wrench_ = w;
+}
+
+void SphStep::body_forces(const ParticleSet& set, const FrameLoads& loads, double damping_rate) {
+    const std::size_t n = set.size();
+    const Vec3 g = loads.gravity_tank - loads.acceleration_tank;
+    const Vec3& omega = loads.angular_velocity_tank;
+    const Vec3& alpha = loads.angular_acceleration_tank;
+    double max_acc2 = 0.0;
+
+    // a_rel = f/m + R^T g - a_O - alpha x r - Omega x (Omega x r) - 2 Omega x v_rel (eq. 9)
+#pragma omp parallel for schedule(static) reduction(max : max_acc2)
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& r = set.x[i];
+        acc_[i] += g - alpha.cross(r) - omega.cross(omega.cross(r)) -
+                   2.0 * omega.cross(set.v[i]) - damping_rate * set.v[i];
+        max_acc2 = std::max(max_acc2, acc_[i].squaredNorm());
+    }
+
+    // step-size control, eq. 12
+    const double h = std::visit([](const auto& k) { return k.smoothing_length; }, kernel_);
+    double dt = std::numeric_limits<double>::max();
+    if (max_acc2 > 0.0) dt = std::min(dt, config_.courant * std::sqrt(h / std::sqrt(max_acc2)));
+    dt = std::min(dt, config_.courant * h / (eos_.speed_of_sound + max_mu_));
+    if (config_.kinematic_viscosity > 0.0)
+        dt = std::min(dt, config_.courant * 0.125 * h * h / config_.kinematic_viscosity);
+    dt = std::min(dt, wall_.contact_period(config_.particle_mass()) / 20.0);
+    stable_dt_ = dt;
+}
+
+void SphStep::check(const ParticleSet& set, const FluidState& fluid, Stage after) const {
+    const std::size_t n = set.size();
+    const double rho0 = eos_.reference_density;
+    const double limit = config_.max_density_deviation;
+    std::size_t bad = n;
+#pragma omp parallel for reduction(min : bad)
+    for (std::size_t i = 0; i < n; ++i)
+        if (!set.x[i].allFinite() || !set.v[i].allFinite() || !std::isfinite(fluid.density[i]) ||
+            !(std::abs(fluid.density[i] / rho0 - 1.0) <= limit))
+            bad = std::min(bad, i);
+    if (bad == n) return;
+    const Vec3& x = set.x[bad];
+    const Vec3& v = set.v[bad];
+    throw SimulationError(fmt::format(
+        "SPH: invalid state after stage '{}' for particle {} (x = [{:.4g}, {:.4g}, {:.4g}] m, "
+        "v = [{:.4g}, {:.4g}, {:.4g}] m/s, rho = {:.6g} kg/m^3, allowed rho0 (1 +- {})); raise "
+        "speed_of_sound or lower courant",
+        stage_name(after), set.id[bad], x.x(), x.y(), x.z(), v.x(), v.y(), v.z(),
+        fluid.density[bad], limit));
+}
+
+double fluid_energy(const ParticleSet& set, const FluidState& fluid, const TaitEquation& eos) {
+    const double g = eos.gamma, rho0 = eos.reference_density;
+    const double scale = eos.stiffness() / rho0;
+    double e = 0.0;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        const double ratio = fluid.density[i] / rho0;
+        const double internal = scale * (std::pow(ratio, g - 1.0) / (g - 1.0) + 1.0 / ratio -
+                                         g / (g - 1.0));
+        e += set.mass[i] * (0.5 * set.v[i].squaredNorm() + internal);
+    }
+    return e;
+}
+
+}  // namespace cargodyn::sph

@@ -1,0 +1,156 @@
+// One weakly compressible SPH time step of a liquid in the tank frame: continuity density, Tait
+// pressure, momentum with Monaghan artificial viscosity and optional laminar viscosity, delta-SPH
+// density diffusion, penalty walls on the tank mesh, gravity and the inertial forces of the moving
+// frame, advanced by Monaghan's predictor-corrector leapfrog with step-size control.
+// References: Monaghan 1994 (J. Comput. Phys. 110:399), Monaghan 1992 (ARA&A 30:543), Molteni &
+// Colagrossi 2009 (CPC 180:861) with the hydrostatic correction of Fourtakas et al. 2019
+// (Comput. Fluids 190:346), Morris et al. 1997 (J. Comput. Phys. 136:214), Monaghan & Kos 1999
+// (J. Waterway 125:145) for the step control. Formulas and numbering: docs/models/sph.md.
+//
+// Design note: as in dem::DemStep, rates are computed once per pair slot of the half neighbour
+// list and gathered per particle over the list and its transpose, so a run is bit-for-bit the
+// same for any thread count (all reductions are min/max or fixed-order sums). Each step takes two
+// rate evaluations (predictor state and midpoint); the rates of the end state are computed at the
+// end of the step, so they also give the next step size and the next predictor. The particle set
+// is re-sorted by cell only at step ends (where nothing else refers to old indices); at the
+// midpoint the list is rebuilt in place when the skin requires it.
+#pragma once
+
+#include "cargodyn/core/rigid_motion.hpp"
+#include "cargodyn/geometry/mesh_contact_grid.hpp"
+#include "cargodyn/geometry/triangle_mesh.hpp"
+#include "cargodyn/particles/neighbor_grid.hpp"
+#include "cargodyn/particles/particle_set.hpp"
+#include "cargodyn/sph/fluid_state.hpp"
+#include "cargodyn/sph/kernel.hpp"
+#include "cargodyn/sph/penalty_wall.hpp"
+#include "cargodyn/sph/tait_equation.hpp"
+
+#include <array>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace cargodyn::sph {
+
+/// The stages of a rate evaluation and a step, for the timers.
+enum class Stage { update_neighbors, pair_rates, wall_forces, body_forces, integrate, check, count };
+const char* stage_name(Stage stage);
+
+/// Parameters of the liquid model (scenario table [cargo.liquid]; docs/models/sph.md, table 1).
+struct SphConfig {
+    double spacing = 0.01;          ///< initial particle spacing dx [m]
+    double density = 1000.0;        ///< reference density rho0 [kg/m^3]
+    double speed_of_sound = 20.0;   ///< c0, at least 10x the largest flow speed [m/s]
+    double gamma = 7.0;             ///< Tait exponent [-]
+    double smoothing_ratio = 1.5;   ///< h / dx; 1.5 keeps lattice moments within 1e-3 [-]
+    std::string kernel = std::string(WendlandC2::keyword);  ///< a keyword of kernel_keywords()
+    double artificial_viscosity = 0.02;  ///< Monaghan alpha [-]
+    double kinematic_viscosity = 0.0;    ///< laminar nu (Morris 1997), 0 = off [m^2/s]
+    double density_diffusion = 0.1;      ///< delta-SPH coefficient delta, 0 = off [-]
+    double courant = 0.2;                ///< C in dt = C min(dt_f, dt_cv, dt_nu) [-]
+    std::string wall = std::string(PenaltyWall::keyword);  ///< wall method (only "penalty")
+    double wall_stiffness_factor = 1.0;  ///< k = factor rho0 c0^2 dx [-]
+    double wall_damping_ratio = 0.5;     ///< zeta of the wall spring-dashpot [-]
+    double skin_fraction = 0.2;          ///< Verlet skin / kernel support [-]
+    double max_density_deviation = 0.3;  ///< stop when |rho / rho0 - 1| exceeds this [-]
+    double domain_margin = 0.0;          ///< neighbour grid beyond the mesh bounds [m]; 0 = support
+
+    /// Smoothing length h = smoothing_ratio dx [m].
+    double smoothing_length() const { return smoothing_ratio * spacing; }
+    /// Particle mass rho0 dx^3 [kg].
+    double particle_mass() const { return density * spacing * spacing * spacing; }
+    /// Throws SimulationError naming the first value out of range.
+    void validate() const;
+};
+
+class SphStep {
+public:
+    /// `mesh` is the tank in the tank frame (its origin is the wrench reference point).
+    SphStep(const SphConfig& config, const geometry::TriangleMesh& mesh);
+
+    /// Compute the rates of the current state so the first step starts from them. Sets every
+    /// particle's radius to half the kernel support (the neighbour range, not a size).
+    void prime(particles::ParticleSet& set, FluidState& fluid, const FrameLoads& loads,
+               double damping_rate = 0.0);
+    /// Advance by dt [s] (at most stable_time_step()). `mid` and `end` hold the frame motion at
+    /// the midpoint and the end of the step; `damping_rate` [1/s] adds global velocity damping
+    /// (settling only). May re-sort the particles by cell at the end of the step.
+    void step(particles::ParticleSet& set, FluidState& fluid, const FrameLoads& mid,
+              const FrameLoads& end, double dt, double damping_rate = 0.0);
+
+    /// Step size allowed by the state of the last evaluation: C min(dt_f, dt_cv, dt_nu) and a
+    /// twentieth of the wall contact period [s] (sph.md, eq. 12).
+    double stable_time_step() const { return stable_dt_; }
+    /// Wall wrench of the midpoint evaluation of the last step: the one whose impulse moved the
+    /// fluid, so its dt-weighted sum is exactly the impulse on the walls [N, N m, tank frame,
+    /// about the tank-frame origin]. Force of the liquid on the tank.
+    const Wrench& step_wall_wrench() const { return step_wrench_; }
+    /// Wall wrench at the last evaluation (the current state) [N, N m, tank frame].
+    const Wrench& wall_wrench() const { return wrench_; }
+
+    /// Acceleration [m/s^2, tank frame] and density rate [kg/m^3/s] at the current state.
+    std::span<const Vec3> acceleration() const { return acc_; }
+    std::span<const double> density_rate() const { return drho_; }
+    /// Number of particles that touch a wall at the last evaluation.
+    std::size_t wall_contact_count() const { return wall_contacts_; }
+
+    const SphConfig& config() const { return config_; }
+    const Kernel& kernel() const { return kernel_; }
+    const TaitEquation& equation_of_state() const { return eos_; }
+    const PenaltyWall& wall() const { return wall_; }
+    const particles::NeighborGrid& neighbors() const { return grid_; }
+    std::size_t evaluations() const { return evaluations_; }
+    /// Seconds spent in each stage since construction.
+    const std::array<double, static_cast<int>(Stage::count)>& stage_seconds() const {
+        return stage_seconds_;
+    }
+
+private:
+    void evaluate(particles::ParticleSet& set, FluidState& fluid, const FrameLoads& loads,
+                  double damping_rate, bool may_sort);
+    void update_neighbors(particles::ParticleSet& set, FluidState& fluid, bool may_sort);
+    template <class K>
+    void pair_rates(const particles::ParticleSet& set, const FluidState& fluid, const K& kernel,
+                    const Vec3& g_eff);
+    void wall_forces(const particles::ParticleSet& set);
+    void body_forces(const particles::ParticleSet& set, const FrameLoads& loads,
+                     double damping_rate);
+    void check(const particles::ParticleSet& set, const FluidState& fluid, Stage after) const;
+
+    SphConfig config_;
+    Kernel kernel_;
+    TaitEquation eos_;
+    PenaltyWall wall_;
+    geometry::MeshContactGrid walls_;
+    particles::NeighborGrid grid_;
+
+    // per pair slot of the half list
+    std::vector<Vec3> slot_momentum_;    ///< G: a_i -= m_j G, a_j += m_i G [Pa m^3/kg^2/m^4]
+    std::vector<double> slot_velocity_;  ///< v_ij . grad_i W_ij [1/m^3/s]
+    std::vector<double> slot_diffusion_; ///< psi: drho_i -= V_j psi, drho_j += V_i psi
+
+    // per particle
+    std::vector<double> pressure_;       ///< [Pa]
+    std::vector<Vec3> acc_;              ///< [m/s^2]
+    std::vector<double> drho_;           ///< [kg/m^3/s]
+    std::vector<Vec3> wall_force_;       ///< force of the particle on the walls [N]
+    std::vector<Vec3> wall_moment_;      ///< its moment about the tank-frame origin [N m]
+    std::vector<Vec3> x0_, v0_;          ///< state at the start of a step
+    std::vector<double> rho0_;
+
+    Wrench wrench_, step_wrench_;
+    double stable_dt_ = 0.0;
+    double max_mu_ = 0.0;                ///< largest |h v_ij . r_ij / (r^2 + 0.01 h^2)| [m/s]
+    std::size_t wall_contacts_ = 0;
+    std::size_t evaluations_ = 0;
+    std::array<double, static_cast<int>(Stage::count)> stage_seconds_{};
+};
+
+/// Kinetic energy relative to the tank plus the Tait internal energy
+/// sum m_i B / rho0 [ (rho/rho0)^(gamma-1) / (gamma-1) + rho0/rho - gamma/(gamma-1) ] [J]
+/// (zero at rho = rho0; sph.md, eq. 14).
+double fluid_energy(const particles::ParticleSet& set, const FluidState& fluid,
+                    const TaitEquation& eos);
+
+}  // namespace cargodyn::sph
