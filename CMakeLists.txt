@@ -62,6 +62,8 @@ cargodyn_library(cargodyn_dem dem DEPS cargodyn_particles cargodyn_geometry)
 cargodyn_library(cargodyn_sph sph DEPS cargodyn_particles cargodyn_geometry)
 cargodyn_library(cargodyn_cargo cargo DEPS cargodyn_dem cargodyn_sph)
 cargodyn_library(cargodyn_cosim cosim DEPS cargodyn_cargo)
+find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
+target_include_directories(cargodyn_cosim PUBLIC ${ASIO_INCLUDE_DIR})
 cargodyn_library(cargodyn_io io EXCLUDE ${io_base_files} DEPS cargodyn_io_base cargodyn_cargo)
 cargodyn_library(cargodyn_scenario scenario EXCLUDE ${toml_files} "vehicle_.*"
   DEPS cargodyn_toml cargodyn_cargo)

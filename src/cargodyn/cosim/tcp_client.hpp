@@ -1,0 +1,57 @@
+// The cargo model seen through TCP: a CargoModel whose every call is one request and one reply
+// to `cargodyn serve` (docs/cosim-protocol.md). Any fault throws ProtocolError (a ProtocolFault
+// with its code); after a fault the client is closed and every further call throws.
+#pragma once
+
+#include "cargodyn/cosim/cargo_model.hpp"
+#include "cargodyn/cosim/protocol.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace cargodyn::cosim {
+
+/// How to reach the cargo server; from the scenario's [coupling] table. Times in seconds.
+struct ClientOptions {
+    std::string host = "127.0.0.1";   ///< name or numeric address of the server
+    std::uint16_t port = 0;           ///< server port (coupling.port)
+    std::string token;                ///< shared token (coupling.token), empty for none
+    double exchange_interval = 1e-3;  ///< H asked for in the hello [s]
+    double connect_timeout = 5.0;     ///< resolving and connecting [s]
+    /// Wait for each reply [s]; must cover the cargo's compute time for one interval.
+    double reply_timeout = 60.0;
+    std::size_t max_state_size = default_max_state_size;  ///< largest state frame [bytes]
+};
+
+class TcpCargoClient final : public CargoModel {
+  public:
+    /// Connects and does the handshake: checks the server's version and that it accepted the
+    /// exchange interval. Throws ProtocolFault (connection refused, timeout, wrong token, ...).
+    explicit TcpCargoClient(const ClientOptions& options);
+    /// Ends the session with shutdown/goodbye, best effort (never throws).
+    ~TcpCargoClient() override;
+    TcpCargoClient(const TcpCargoClient&) = delete;
+    TcpCargoClient& operator=(const TcpCargoClient&) = delete;
+
+    /// From the welcome.
+    CargoProperties properties() const override;
+    /// One advance request, one wrench reply.
+    Wrench advance(const TankMotionInterval& interval) override;
+    std::vector<std::uint8_t> save_state() const override;
+    void restore_state(std::span<const std::uint8_t> state) override;
+    /// Cargo time from the last reply (the welcome's at first) [s].
+    double time() const override;
+
+    /// The server's welcome: exchange interval, cargo time step, properties.
+    const Welcome& welcome() const;
+    /// End the session: shutdown, wait for goodbye, close. Throws ProtocolFault when the server
+    /// answers otherwise. Further calls throw.
+    void close();
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cargodyn::cosim

@@ -1,0 +1,409 @@
+// CargoServer: accept, handshake, then one reply per request until shutdown; every fault ends
+// the session with an error frame and a log line, and the server accepts the next client.
+#include "cargodyn/cosim/tcp_server.hpp"
+
+#include "cargodyn/cosim/frame_stream.hpp"
+
+#include <asio.hpp>
+#include <fmt/format.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+namespace cargodyn::cosim {
+namespace {
+
+/// Largest deviation of R^T R from the identity accepted in a request [-].
+constexpr double orthonormality_tolerance = 1e-6;
+
+std::string endpoint_text(const asio::ip::tcp::endpoint& e) {
+    const auto a = e.address();
+    return a.is_v6() ? fmt::format("[{}]:{}", a.to_string(), e.port())
+                     : fmt::format("{}:{}", a.to_string(), e.port());
+}
+
+void check_timeout(double value, std::string_view key) {
+    if (!(std::isfinite(value) && value > 0.0))
+        throw ProtocolError(
+            fmt::format("cargo server: option {} is {} s, expected a positive "
+                        "finite number of seconds",
+                        key, value));
+}
+
+/// Throws invalid_values naming the first non-finite or inconsistent field of a request.
+void check_request(const AdvanceRequest& r, std::string_view peer) {
+    const auto where = [&](std::string_view field) {
+        return fmt::format("cosim: advance request {} from {}: {}", r.sequence, peer, field);
+    };
+    const auto finite = [&](double v, std::string_view field) {
+        if (!std::isfinite(v))
+            throw ProtocolFault(ErrorCode::invalid_values,
+                                fmt::format("{} is {}, expected a finite number", where(field), v));
+    };
+    const auto finite_all = [&](const auto& m, std::string_view field) {
+        for (int i = 0; i < m.size(); ++i) finite(m.data()[i], field);
+    };
+    finite(r.interval.t_begin, "t_begin");
+    finite(r.interval.t_end, "t_end");
+    if (!(r.interval.t_end > r.interval.t_begin))
+        throw ProtocolFault(
+            ErrorCode::invalid_values,
+            fmt::format("{} and t_end {} s, expected t_end > t_begin",
+                        where(fmt::format("t_begin {} s", r.interval.t_begin)), r.interval.t_end));
+    for (const auto& [m, end] : {std::pair{&r.interval.begin, "begin"}, {&r.interval.end, "end"}}) {
+        finite_all(m->position, fmt::format("{}.position", end));
+        finite_all(m->rotation_tank_to_world, fmt::format("{}.rotation_tank_to_world", end));
+        finite_all(m->velocity, fmt::format("{}.velocity", end));
+        finite_all(m->angular_velocity, fmt::format("{}.angular_velocity", end));
+        finite_all(m->acceleration, fmt::format("{}.acceleration", end));
+        finite_all(m->angular_acceleration, fmt::format("{}.angular_acceleration", end));
+        const Mat3& rot = m->rotation_tank_to_world;
+        const double deviation = (rot.transpose() * rot - Mat3::Identity()).cwiseAbs().maxCoeff();
+        if (deviation > orthonormality_tolerance)
+            throw ProtocolFault(
+                ErrorCode::invalid_values,
+                fmt::format("{} is not a rotation: max |R^T R - I| = {:.3g}, expected <= {:.0e}",
+                            where(fmt::format("{}.rotation_tank_to_world", end)), deviation,
+                            orthonormality_tolerance));
+    }
+}
+
+}  // namespace
+
+bool constant_time_equal(std::string_view a, std::string_view b) {
+    const std::size_t n = std::max(a.size(), b.size());
+    std::size_t difference = a.size() ^ b.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const unsigned char x = i < a.size() ? static_cast<unsigned char>(a[i]) : 0;
+        const unsigned char y = i < b.size() ? static_cast<unsigned char>(b[i]) : 0;
+        difference |= static_cast<std::size_t>(x ^ y);
+    }
+    return difference == 0;
+}
+
+struct CargoServer::Impl {
+    Impl(ServerOptions o, CargoModelFactory f);
+
+    void run();
+    void stop_now();  // on the io thread
+    void serve_session(asio::ip::tcp::socket socket, std::uint64_t number);
+    std::unique_ptr<CargoModel> handshake(FrameStream& stream);
+    void serve_requests(FrameStream& stream, CargoModel& model, std::uint64_t& intervals);
+    void info(const std::string& line) const {
+        if (!options.quiet) error(line);
+    }
+    void error(const std::string& line) const {
+        if (options.log)
+            options.log(line);
+        else
+            std::fprintf(stderr, "%s\n", line.c_str());
+    }
+    template <class F>
+    auto call_model(std::string_view what, F&& f) -> decltype(f()) {
+        try {
+            return f();
+        } catch (const std::exception& e) {
+            throw ProtocolFault(ErrorCode::model_error,
+                                fmt::format("cargo model failed {}: {}", what, e.what()));
+        }
+    }
+    Seconds seconds(double s) const { return Seconds(s); }
+
+    asio::io_context io;  // first: destroyed last
+    asio::ip::tcp::acceptor acceptor{io};
+    std::optional<asio::signal_set> signals;
+    ServerOptions options;
+    CargoModelFactory factory;
+    std::string bound;
+    FrameStream* stream = nullptr;  // the session's, for stop_now
+    std::atomic<bool> stop_requested{false};
+    std::atomic<std::uint64_t> ended{0};
+};
+
+CargoServer::Impl::Impl(ServerOptions o, CargoModelFactory f)
+    : options(std::move(o)), factory(std::move(f)) {
+    if (!factory) throw ProtocolError("cargo server: no cargo model factory given");
+    check_timeout(options.handshake_timeout, "handshake_timeout");
+    check_timeout(options.idle_timeout, "idle_timeout");
+    check_timeout(options.frame_timeout, "frame_timeout");
+    check_timeout(options.error_linger, "error_linger");
+    if (!(std::isfinite(options.exchange_interval) && options.exchange_interval >= 0.0))
+        throw ProtocolError(
+            fmt::format("cargo server: exchange_interval is {} s, expected a "
+                        "positive number, or 0 to accept the client's",
+                        options.exchange_interval));
+    if (options.token.size() > max_token_size)
+        throw ProtocolError(fmt::format("cargo server: token is {} bytes, the limit is {}",
+                                        options.token.size(), max_token_size));
+
+    // the bind address: loopback, or anything else only with a token
+    const std::string text = options.address == "localhost" ? "127.0.0.1" : options.address;
+    asio::error_code ec;
+    const asio::ip::address address = asio::ip::make_address(text, ec);
+    if (ec)
+        throw ProtocolError(
+            fmt::format("cargo server: cannot use bind address \"{}\": expected "
+                        "a numeric IPv4 or IPv6 address, or \"localhost\"",
+                        options.address));
+    if (!address.is_loopback() && options.token.empty())
+        throw ProtocolError(fmt::format(
+            "cargo server: refusing to listen on {} without a token: an address other than "
+            "loopback exposes the cargo server to the network. Set a shared token (coupling.token)"
+            " that clients must present, or bind 127.0.0.1",
+            options.address));
+
+    const asio::ip::tcp::endpoint endpoint(address, options.port);
+    try {
+        acceptor.open(endpoint.protocol());
+        acceptor.set_option(asio::ip::tcp::acceptor::reuse_address(true));
+        acceptor.bind(endpoint);
+        acceptor.listen();
+    } catch (const std::system_error& e) {
+        throw ProtocolError(fmt::format("cargo server: cannot listen on {}: {}",
+                                        endpoint_text(endpoint), e.code().message()));
+    }
+    bound = endpoint_text(acceptor.local_endpoint());
+}
+
+void CargoServer::Impl::stop_now() {
+    stop_requested = true;
+    asio::error_code ignored;
+    acceptor.close(ignored);
+    if (stream) stream->cancel();
+    if (signals) signals->cancel(ignored);
+}
+
+void CargoServer::Impl::run() {
+    info(fmt::format("cargo server listening on {}", bound));
+    std::uint64_t number = 0;
+    while (!stop_requested) {
+        if (options.max_sessions > 0 && ended >= options.max_sessions) break;
+        asio::ip::tcp::socket socket(io);
+        asio::error_code ec;
+        bool done = false;
+        acceptor.async_accept(socket, [&](const asio::error_code& e) {
+            ec = e;
+            done = true;
+        });
+        run_until(io, done);
+        if (stop_requested) break;
+        if (ec) {
+            if (!acceptor.is_open())
+                throw ProtocolError(
+                    fmt::format("cargo server on {}: the listening socket "
+                                "closed: {}",
+                                bound, ec.message()));
+            error(fmt::format("cargo server on {}: accepting a client failed: {}", bound,
+                              ec.message()));
+            continue;
+        }
+        serve_session(std::move(socket), ++number);
+    }
+}
+
+void CargoServer::Impl::serve_session(asio::ip::tcp::socket socket, std::uint64_t number) {
+    asio::error_code ec;
+    const auto remote = socket.remote_endpoint(ec);
+    const std::string peer = ec ? std::string("client") : "client " + endpoint_text(remote);
+    FrameStream session(io, std::move(socket), peer, options.max_state_size);
+    stream = &session;
+    std::uint64_t intervals = 0;
+    info(fmt::format("cargo server on {}: session {}: {} connected", bound, number, peer));
+    try {
+        const std::unique_ptr<CargoModel> model = handshake(session);
+        serve_requests(session, *model, intervals);
+        session.close();
+        info(fmt::format("cargo server on {}: session {}: {} shut down after {} intervals", bound,
+                         number, peer, intervals));
+    } catch (const ProtocolFault& fault) {
+        ErrorCode code = fault.code();
+        std::string message = fault.what();
+        if (stop_requested) {
+            code = ErrorCode::server_stopping;
+            message = fmt::format("cargo server on {} is shutting down", bound);
+        }
+        if (fault.from_peer() || code == ErrorCode::connection_closed)
+            session.close();
+        else
+            session.send_error_and_close({code, message}, seconds(options.error_linger));
+        error(
+            fmt::format("cargo server on {}: session {} with {} failed after {} intervals: "
+                        "{}: {}",
+                        bound, number, peer, intervals, name(code), message));
+    } catch (const std::exception& e) {
+        session.send_error_and_close({ErrorCode::model_error, e.what()},
+                                     seconds(options.error_linger));
+        error(fmt::format("cargo server on {}: session {} with {} failed after {} intervals: {}",
+                          bound, number, peer, intervals, e.what()));
+    }
+    stream = nullptr;
+    ++ended;
+}
+
+std::unique_ptr<CargoModel> CargoServer::Impl::handshake(FrameStream& s) {
+    const Frame frame = s.read(seconds(options.handshake_timeout), seconds(options.frame_timeout));
+    const std::string& peer = s.peer();
+    if (frame.type == MessageType::error) {
+        const ErrorMessage e = decode_error(frame.payload, peer);
+        throw ProtocolFault(e.code,
+                            fmt::format("{} reported {}: {}", peer, name(e.code), e.message), true);
+    }
+    if (frame.type != MessageType::hello)
+        throw ProtocolFault(
+            ErrorCode::unexpected_message,
+            fmt::format("cosim: {} sent a {} frame first, expected hello", peer, name(frame.type)));
+    const std::uint32_t version = peek_version(frame.payload, frame.type, peer);
+    if (version != protocol_version)
+        throw ProtocolFault(ErrorCode::unsupported_version,
+                            fmt::format("cosim: {} speaks protocol version {}, this server speaks "
+                                        "version {}",
+                                        peer, version, protocol_version));
+    const Hello hello = decode_hello(frame.payload, peer);
+
+    // units, frames, interval, token
+    if (hello.units != units_si)
+        throw ProtocolFault(ErrorCode::bad_handshake,
+                            fmt::format("cosim: hello from {} has units \"{}\", expected \"{}\"",
+                                        peer, hello.units, units_si));
+    if (hello.frames != frames_world_tank)
+        throw ProtocolFault(ErrorCode::bad_handshake,
+                            fmt::format("cosim: hello from {} has frames \"{}\", expected \"{}\"",
+                                        peer, hello.frames, frames_world_tank));
+    if (!(std::isfinite(hello.exchange_interval) && hello.exchange_interval > 0.0))
+        throw ProtocolFault(ErrorCode::bad_handshake,
+                            fmt::format("cosim: hello from {} asks for exchange interval {} s, "
+                                        "expected a positive finite number",
+                                        peer, hello.exchange_interval));
+    if (options.exchange_interval > 0.0 && hello.exchange_interval != options.exchange_interval)
+        throw ProtocolFault(ErrorCode::bad_handshake,
+                            fmt::format("cosim: hello from {} asks for exchange interval {} s, "
+                                        "this server runs {} s (coupling.exchange_interval)",
+                                        peer, hello.exchange_interval, options.exchange_interval));
+    if (!options.token.empty()) {
+        if (hello.token.empty())
+            throw ProtocolFault(ErrorCode::wrong_token,
+                                fmt::format("cosim: {} presented no token; this server requires "
+                                            "one (coupling.token)",
+                                            peer));
+        if (!constant_time_equal(hello.token, options.token))
+            throw ProtocolFault(ErrorCode::wrong_token,
+                                fmt::format("cosim: {} presented a wrong token", peer));
+    }
+
+    // a fresh model per session
+    std::unique_ptr<CargoModel> model = call_model("to start", [&] { return factory(); });
+    if (!model) throw ProtocolFault(ErrorCode::model_error, "cargo model factory returned none");
+    Welcome welcome;
+    welcome.exchange_interval = hello.exchange_interval;
+    welcome.time_step = options.cargo_time_step;
+    welcome.time = call_model("to report its time", [&] { return model->time(); });
+    welcome.properties =
+        call_model("to report its properties", [&] { return model->properties(); });
+    s.write(encode(welcome), seconds(options.idle_timeout));
+    return model;
+}
+
+void CargoServer::Impl::serve_requests(FrameStream& s, CargoModel& model,
+                                       std::uint64_t& intervals) {
+    const std::string& peer = s.peer();
+    const Seconds idle = seconds(options.idle_timeout);
+    for (;;) {
+        // a stop that came while no read was pending (so could not cancel one)
+        if (stop_requested)
+            throw ProtocolFault(ErrorCode::server_stopping,
+                                fmt::format("cargo server on {} is shutting down", bound));
+        const Frame frame = s.read(idle, seconds(options.frame_timeout));
+        switch (frame.type) {
+            case MessageType::advance: {
+                const AdvanceRequest request = decode_advance(frame.payload, peer);
+                check_request(request, peer);
+                const TankMotionInterval& iv = request.interval;
+                WrenchReply reply;
+                reply.sequence = request.sequence;
+                reply.wrench =
+                    call_model(fmt::format("in the interval [{}, {}] s", iv.t_begin, iv.t_end),
+                               [&] { return model.advance(iv); });
+                reply.time = model.time();
+                if (!(reply.wrench.force.allFinite() && reply.wrench.torque.allFinite()))
+                    throw ProtocolFault(ErrorCode::model_error,
+                                        fmt::format("cargo model returned a non-finite wrench in "
+                                                    "the interval [{}, {}] s",
+                                                    iv.t_begin, iv.t_end));
+                s.write(encode(reply), idle);
+                ++intervals;
+                break;
+            }
+            case MessageType::save_state: {
+                const auto state =
+                    call_model("to save its state", [&] { return model.save_state(); });
+                if (state.size() > options.max_state_size)
+                    throw ProtocolFault(ErrorCode::model_error,
+                                        fmt::format("cargo state of {} bytes exceeds the frame "
+                                                    "limit of {} bytes",
+                                                    state.size(), options.max_state_size));
+                s.write(encode_bytes(MessageType::state, state), idle);
+                break;
+            }
+            case MessageType::restore_state: {
+                call_model("to restore its state", [&] { model.restore_state(frame.payload); });
+                s.write(encode(RestoredReply{model.time()}), idle);
+                break;
+            }
+            case MessageType::shutdown:
+                s.write(encode_bytes(MessageType::goodbye), idle);
+                return;
+            case MessageType::error: {
+                const ErrorMessage e = decode_error(frame.payload, peer);
+                throw ProtocolFault(
+                    e.code, fmt::format("{} reported {}: {}", peer, name(e.code), e.message), true);
+            }
+            default:
+                throw ProtocolFault(ErrorCode::unexpected_message,
+                                    fmt::format("cosim: {} sent a {} frame in session, expected "
+                                                "advance, save_state, restore_state or shutdown",
+                                                peer, name(frame.type)));
+        }
+    }
+}
+
+CargoServer::CargoServer(ServerOptions options, CargoModelFactory factory)
+    : impl_(std::make_unique<Impl>(std::move(options), std::move(factory))) {}
+
+CargoServer::~CargoServer() = default;
+
+std::uint16_t CargoServer::port() const {
+    asio::error_code ec;
+    return impl_->acceptor.local_endpoint(ec).port();
+}
+
+std::string CargoServer::endpoint() const { return impl_->bound; }
+
+void CargoServer::run() { impl_->run(); }
+
+void CargoServer::stop() {
+    impl_->stop_requested = true;
+    asio::post(impl_->io, [impl = impl_.get()] { impl->stop_now(); });
+}
+
+void CargoServer::stop_on_signals() {
+    Impl& impl = *impl_;
+    impl.signals.emplace(impl.io, SIGINT, SIGTERM);
+    impl.signals->async_wait([&impl](const asio::error_code& e, int signal) {
+        if (e) return;
+        impl.error(
+            fmt::format("cargo server on {}: signal {} received, stopping", impl.bound, signal));
+        impl.stop_now();
+    });
+}
+
+std::uint64_t CargoServer::sessions() const { return impl_->ended; }
+
+void serve(const ServerOptions& options, CargoModelFactory factory) {
+    CargoServer server(options, std::move(factory));
+    server.stop_on_signals();
+    server.run();
+}
+
+}  // namespace cargodyn::cosim
