@@ -70,6 +70,8 @@ DemStep::DemStep(const DemConfig& config, const geometry::TriangleMesh& mesh,
       law_(make_contact_law(config.law, config.materials)),
       // wall queries at list rebuilds use radius + skin (near_wall_)
       walls_(mesh, std::max(max_radius(set), 1e-12) + skin_of(config, max_radius(set))),
+      has_rolling_(std::any_of(config.materials.begin(), config.materials.end(),
+                               [](const Material& m) { return m.rolling_friction > 0.0; })),
       grid_(make_grid(config, mesh, std::max(max_radius(set), 1e-12),
                       skin_of(config, max_radius(set)))) {}
 
@@ -103,7 +105,10 @@ void DemStep::compute_forces(ParticleSet& set, const FrameLoads& loads, double d
             using Law = typename LawOf<std::decay_t<decltype(table)>>::type;
             {
                 StageTimer t(stage_seconds_, Stage::pair_forces);
-                add_pair_forces<Law>(set, table, dt);
+                if (has_rolling_)
+                    add_pair_forces<Law, true>(set, table, dt);
+                else
+                    add_pair_forces<Law, false>(set, table, dt);
             }
             StageTimer t(stage_seconds_, Stage::wall_forces);
             add_wall_forces<Law>(set, table, dt);
@@ -147,9 +152,8 @@ void DemStep::rebuild_list(const ParticleSet& set, std::span<const Vec3> x,
     x_at_build_.assign(x.begin(), x.end());
     const std::size_t slots = grid_.pair_count();
     spring_.assign(slots, Vec3::Zero());
-    pair_force_.assign(slots, Vec3::Zero());
-    pair_torque_.assign(slots, Vec3::Zero());
-    pair_roll_.assign(slots, Vec3::Zero());
+    pair_.assign(slots, PairResult{});
+    pair_roll_.assign(has_rolling_ ? slots : 0, Vec3::Zero());
 
     // a particle farther than radius + skin from every wall cannot touch one before the next
     // rebuild (it moves less than skin / 2 until then): skip its wall query until then
@@ -195,7 +199,7 @@ void DemStep::restore(const ParticleSet& set, std::span<const Vec3> positions_at
     rebuild_list(set, positions_at_build, history);
 }
 
-template <class Law, class Table>
+template <class Law, bool rolling, class Table>
 void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
     const std::size_t n = set.size();
     const auto offsets = grid_.offsets();
@@ -209,6 +213,9 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
     const double* mass = set.mass.data();
     const double* inertia = set.inertia.data();
     const std::uint16_t* material = set.material.data();
+    PairResult* pair = pair_.data();
+    Vec3* spring = spring_.data();
+    Vec3* roll = pair_roll_.data();
     std::size_t contacts = 0;
     overlap_.resize(n);
 
@@ -222,10 +229,8 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
             const double range = radius[i] + radius[j];
             const double dist2 = d.squaredNorm();
             if (dist2 >= range * range) {
-                spring_[s].setZero();
-                pair_force_[s].setZero();
-                pair_torque_[s].setZero();
-                pair_roll_[s].setZero();
+                pair[s] = PairResult{};
+                if (spring[s] != Vec3::Zero()) spring[s].setZero();
                 continue;
             }
             ++contacts;
@@ -242,32 +247,35 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
             const double vn = v_rel.dot(normal);
             const Vec3 vt = v_rel - vn * normal;
             const auto normal_law = Law::evaluate(p, overlap, r_eff, m_eff, vn);
-            const Vec3 ft = tangential_force(spring_[s], normal, vt, normal_law.kt,
-                                             normal_law.ct, p.mu, normal_law.normal_force, dt);
-            pair_force_[s] = normal_law.normal_force * normal + ft;
-            pair_torque_[s] = -normal.cross(ft);
-            if (p.mu_roll > 0.0 && dt > 0.0) {
+            const Vec3 ft = tangential_force(spring[s], normal, vt, normal_law.kt, normal_law.ct,
+                                             p.mu, normal_law.normal_force, dt);
+            pair[s] = {normal_law.normal_force * normal + ft, -normal.cross(ft)};
+            if constexpr (rolling) {
                 const double i_eff = inertia[i] * inertia[j] / (inertia[i] + inertia[j]);
-                pair_roll_[s] = rolling_torque(w[i] - w[j], p.mu_roll, r_eff,
-                                               normal_law.normal_force, i_eff, dt);
+                roll[s] = dt > 0.0 ? rolling_torque(w[i] - w[j], p.mu_roll, r_eff,
+                                                    normal_law.normal_force, i_eff, dt)
+                                   : Vec3::Zero();
             }
         }
         overlap_[i] = largest;
     }
     contacts_ = contacts;
 
-    // gather: owned slots with +F, slots where i is the partner with -F
+    // gather: owned slots with +F, slots where i is the partner with -F; the torque of the
+    // tangential force is -(n x F_t) times the particle's own radius on both sides
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         Vec3 f = Vec3::Zero(), t = Vec3::Zero();
         for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s) {
-            f += pair_force_[s];
-            t += radius[i] * pair_torque_[s] + pair_roll_[s];
+            f += pair[s].force;
+            t += radius[i] * pair[s].arm_torque;
+            if constexpr (rolling) t += roll[s];
         }
         for (std::uint32_t k = reverse_offsets[i]; k < reverse_offsets[i + 1]; ++k) {
             const std::uint32_t s = reverse_slots[k];
-            f -= pair_force_[s];
-            t += radius[i] * pair_torque_[s] - pair_roll_[s];
+            f -= pair[s].force;
+            t += radius[i] * pair[s].arm_torque;
+            if constexpr (rolling) t -= roll[s];
         }
         set.force[i] = f;
         set.torque[i] = t;

@@ -94,7 +94,7 @@ private:
     void update_neighbors(particles::ParticleSet& set);
     void rebuild_list(const particles::ParticleSet& set, std::span<const Vec3> x,
                       const std::vector<PairHistoryEntry>& history);
-    template <class Law, class Table>
+    template <class Law, bool rolling, class Table>
     void add_pair_forces(particles::ParticleSet& set, const Table& table, double dt);
     template <class Law, class Table>
     void add_wall_forces(particles::ParticleSet& set, const Table& table, double dt);
@@ -104,14 +104,19 @@ private:
     DemConfig config_;
     ContactLawTable law_;
     geometry::MeshContactGrid walls_;
+    bool has_rolling_;
     particles::NeighborGrid grid_;
     std::vector<Vec3> x_at_build_;
 
     // per pair slot of the half list
     std::vector<Vec3> spring_;       ///< tangential spring, owner's side [m]
-    std::vector<Vec3> pair_force_;   ///< force on the owner [N]
-    std::vector<Vec3> pair_torque_;  ///< -(n x F_t) [N]: torque on either particle / its radius
-    std::vector<Vec3> pair_roll_;    ///< rolling torque on the owner [N m]
+    /// What the law gave for one slot, read back by the gather.
+    struct PairResult {
+        Vec3 force = Vec3::Zero();       ///< on the owner [N]
+        Vec3 arm_torque = Vec3::Zero();  ///< -(n x F_t) [N]: torque on either particle / radius
+    };
+    std::vector<PairResult> pair_;
+    std::vector<Vec3> pair_roll_;    ///< rolling torque on the owner [N m]; only with rolling
 
     // per particle
     std::vector<Vec3> wall_force_;   ///< force of the particle on the walls [N]

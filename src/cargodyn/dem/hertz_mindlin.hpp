@@ -18,6 +18,7 @@ struct HertzMindlin {
         double beta = 0.0;             ///< ln e / sqrt(ln^2 e + pi^2) [-]
         double mu = 0.0;
         double mu_roll = 0.0;
+        double stiffness_ratio_sqrt = 0.0;  ///< sqrt(S_t / S_n) = sqrt(4 G* / E*) [-]
     };
 
     static double beta_of(double e) {
@@ -31,13 +32,15 @@ struct HertzMindlin {
             1.0 / (2.0 * (2.0 - a.poisson_ratio) * (1.0 + a.poisson_ratio) / a.young_modulus +
                    2.0 * (2.0 - b.poisson_ratio) * (1.0 + b.poisson_ratio) / b.young_modulus);
         return {ey, gs, beta_of(std::sqrt(a.restitution * b.restitution)),
-                std::sqrt(a.friction * b.friction), std::sqrt(a.rolling_friction * b.rolling_friction)};
+                std::sqrt(a.friction * b.friction), std::sqrt(a.rolling_friction * b.rolling_friction),
+                std::sqrt(4.0 * gs / ey)};
     }
     /// The tank wall is rigid (steel against granulate): only the particle's compliance counts.
     static Pair make_wall_pair(const Material& a) {
         const double ey = a.young_modulus / (1.0 - a.poisson_ratio * a.poisson_ratio);
         const double gs = a.young_modulus / (2.0 * (2.0 - a.poisson_ratio) * (1.0 + a.poisson_ratio));
-        return {ey, gs, beta_of(a.restitution), a.wall_friction, a.rolling_friction};
+        return {ey, gs, beta_of(a.restitution), a.wall_friction, a.rolling_friction,
+                std::sqrt(4.0 * gs / ey)};
     }
 
     struct Result {
@@ -51,7 +54,7 @@ struct HertzMindlin {
         const double sn = 2.0 * p.effective_young * a;           // normal stiffness dF/d(overlap)
         const double st = 8.0 * p.effective_shear * a;
         const double gn = -2.0 * sqrt_5_6 * p.beta * std::sqrt(sn * effective_mass);
-        const double gt = -2.0 * sqrt_5_6 * p.beta * std::sqrt(st * effective_mass);
+        const double gt = gn * p.stiffness_ratio_sqrt;  // sqrt(st m) = sqrt(st / sn) sqrt(sn m)
         const double fn = (4.0 / 3.0) * p.effective_young * a * overlap - gn * normal_speed;
         return {fn, st, gt};
     }
