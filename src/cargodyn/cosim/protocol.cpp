@@ -190,6 +190,8 @@ std::string name(ErrorCode code) {
             return "model_error";
         case ErrorCode::server_stopping:
             return "server_stopping";
+        case ErrorCode::busy:
+            return "busy";
         case ErrorCode::connection_closed:
             return "connection_closed";
     }

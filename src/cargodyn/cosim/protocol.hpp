@@ -67,6 +67,7 @@ enum class ErrorCode : std::uint16_t {
         9,  ///< values out of range: non-finite, t_end <= t_begin, rotation not orthonormal
     model_error = 10,         ///< the cargo model failed; the message is the model's
     server_stopping = 11,     ///< the server is shutting down
+    busy = 12,                ///< the server is serving another client
     connection_closed = 100,  ///< local only: the peer closed or reset the connection
 };
 

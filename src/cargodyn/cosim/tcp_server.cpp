@@ -7,6 +7,7 @@
 #include <asio.hpp>
 #include <fmt/format.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -70,6 +71,44 @@ void check_request(const AdvanceRequest& r, std::string_view peer) {
     }
 }
 
+/// A client turned away while another session runs: error frame, half close, discard what it
+/// sends until it closes or the linger time passes, close. Owned by its pending handlers.
+struct Rejection : std::enable_shared_from_this<Rejection> {
+    explicit Rejection(asio::io_context& io) : socket(io), timer(io) {}
+
+    void start(std::vector<std::uint8_t> error_frame, Seconds linger) {
+        frame = std::move(error_frame);
+        auto self = shared_from_this();
+        timer.expires_after(std::chrono::duration_cast<SteadyClock::duration>(linger));
+        timer.async_wait([self](const asio::error_code&) { self->close(); });
+        asio::async_write(socket, asio::buffer(frame),
+                          [self](const asio::error_code& e, std::size_t) {
+                              if (e) return self->close();
+                              asio::error_code ignored;
+                              self->socket.shutdown(asio::ip::tcp::socket::shutdown_send, ignored);
+                              self->drain();
+                          });
+    }
+    void drain() {
+        auto self = shared_from_this();
+        socket.async_read_some(asio::buffer(scratch),
+                               [self](const asio::error_code& e, std::size_t) {
+                                   if (e) return self->close();
+                                   self->drain();
+                               });
+    }
+    void close() {
+        asio::error_code ignored;
+        timer.cancel();
+        socket.close(ignored);
+    }
+
+    asio::ip::tcp::socket socket;
+    asio::steady_timer timer;
+    std::vector<std::uint8_t> frame;
+    std::array<std::uint8_t, 4096> scratch{};
+};
+
 }  // namespace
 
 bool constant_time_equal(std::string_view a, std::string_view b) {
@@ -89,6 +128,8 @@ struct CargoServer::Impl {
     void run();
     void stop_now();  // on the io thread
     void serve_session(asio::ip::tcp::socket socket, std::uint64_t number);
+    void turn_away_while_busy(const std::string& peer);
+    void stop_turning_away();
     std::unique_ptr<CargoModel> handshake(FrameStream& stream);
     void serve_requests(FrameStream& stream, CargoModel& model, std::uint64_t& intervals);
     void info(const std::string& line) const {
@@ -118,6 +159,9 @@ struct CargoServer::Impl {
     CargoModelFactory factory;
     std::string bound;
     FrameStream* stream = nullptr;  // the session's, for stop_now
+    bool in_session = false;        // clients that connect now are turned away
+    bool busy_accept_ended = true;  // no accept of turn_away_while_busy is pending
+    std::optional<asio::ip::tcp::socket> next_client;  // accepted as a session ended
     std::atomic<bool> stop_requested{false};
     std::atomic<std::uint64_t> ended{0};
 };
@@ -180,6 +224,12 @@ void CargoServer::Impl::run() {
     std::uint64_t number = 0;
     while (!stop_requested) {
         if (options.max_sessions > 0 && ended >= options.max_sessions) break;
+        if (next_client) {
+            asio::ip::tcp::socket socket = std::move(*next_client);
+            next_client.reset();
+            serve_session(std::move(socket), ++number);
+            continue;
+        }
         asio::ip::tcp::socket socket(io);
         asio::error_code ec;
         bool done = false;
@@ -209,6 +259,7 @@ void CargoServer::Impl::serve_session(asio::ip::tcp::socket socket, std::uint64_
     const std::string peer = ec ? std::string("client") : "client " + endpoint_text(remote);
     FrameStream session(io, std::move(socket), peer, options.max_state_size);
     stream = &session;
+    turn_away_while_busy(peer);
     std::uint64_t intervals = 0;
     info(fmt::format("cargo server on {}: session {}: {} connected", bound, number, peer));
     try {
@@ -238,8 +289,40 @@ void CargoServer::Impl::serve_session(asio::ip::tcp::socket socket, std::uint64_
         error(fmt::format("cargo server on {}: session {} with {} failed after {} intervals: {}",
                           bound, number, peer, intervals, e.what()));
     }
+    stop_turning_away();
     stream = nullptr;
     ++ended;
+}
+
+void CargoServer::Impl::turn_away_while_busy(const std::string& peer) {
+    in_session = true;
+    busy_accept_ended = false;
+    auto rejection = std::make_shared<Rejection>(io);
+    acceptor.async_accept(rejection->socket, [this, rejection, peer](const asio::error_code& e) {
+        busy_accept_ended = true;
+        if (e) return;  // cancelled at the end of the session, or the server stops
+        if (!in_session) {
+            // arrived as the session ended: the next session's client
+            next_client.emplace(std::move(rejection->socket));
+            return;
+        }
+        asio::error_code ec;
+        const auto remote = rejection->socket.remote_endpoint(ec);
+        const std::string who = ec ? std::string("a client") : "client " + endpoint_text(remote);
+        const std::string message = fmt::format(
+            "cargo server on {} is busy with {}; it serves one client at a time", bound, peer);
+        error(fmt::format("cargo server on {}: turned away {}: busy with {}", bound, who, peer));
+        rejection->start(encode(ErrorMessage{ErrorCode::busy, message}),
+                         seconds(options.error_linger));
+        turn_away_while_busy(peer);
+    });
+}
+
+void CargoServer::Impl::stop_turning_away() {
+    in_session = false;
+    asio::error_code ignored;
+    acceptor.cancel(ignored);
+    run_until(io, busy_accept_ended);
 }
 
 std::unique_ptr<CargoModel> CargoServer::Impl::handshake(FrameStream& s) {

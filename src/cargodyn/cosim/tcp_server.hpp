@@ -56,8 +56,10 @@ class CargoServer {
 
     /// Serve sessions one after the other until stop(), SIGINT/SIGTERM after stop_on_signals(),
     /// or max_sessions. A failed session is logged and answered with an error frame where the
-    /// connection still allows; then the next client is accepted. Errors of one session never
-    /// leave run(); only a failure of the listening socket does (ProtocolError).
+    /// connection still allows; then the next client is accepted. A client that connects during
+    /// a session gets the error frame `busy`. Errors of one session never leave run(); only a
+    /// failure of the listening socket does (ProtocolError). Join the thread that runs run()
+    /// before destroying the server.
     void run();
     /// Make run() return; callable from any thread. Takes effect at the next network wait: a
     /// cargo model busy advancing finishes its interval first. A client in session gets a

@@ -11,7 +11,9 @@
 
 #include "unit/cosim/spring_mass_cargo.hpp"
 #include "unit/cosim/tcp_peers.hpp"
+#include <csignal>
 #include <cstdio>
+#include <mutex>
 
 namespace cargodyn::cosim {
 namespace {
@@ -312,6 +314,82 @@ TEST(CargoServer, MaxSessionsEndsRun) {
     }
     thread.join();  // returns by itself after one session
     EXPECT_EQ(server.sessions(), 1u);
+}
+
+TEST(CargoServer, SecondClientIsTurnedAwayWhileBusy) {
+    Watchdog watchdog;
+    ServerThread server(test_options(), spring_mass());
+    ClientOptions c;
+    c.port = server.port();
+    c.reply_timeout = 2.0;
+    TcpCargoClient first(c);
+    first.advance(braking_interval(0, h));
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        TcpCargoClient second(c);
+        ADD_FAILURE() << "a second client was served alongside the first";
+    } catch (const ProtocolFault& e) {
+        EXPECT_EQ(name(e.code()), "busy") << e.what();
+        EXPECT_TRUE(contains(e.what(), "one client at a time")) << e.what();
+        EXPECT_LT(seconds_since(start), fault_bound);
+    }
+    // the first session is unharmed, and the server is free again afterwards
+    for (int k = 1; k < 5; ++k) first.advance(braking_interval(k, h));
+    first.close();
+    EXPECT_TRUE(contains(log_after_session(server, 1), "turned away client 127.0.0.1"));
+    expect_next_client_served(server);
+}
+
+TEST(CargoServer, SigtermStopsRun) {
+    Watchdog watchdog;
+    ServerOptions o = test_options();
+    o.quiet = true;
+    std::string log;
+    o.log = [&log](std::string_view line) { log += std::string(line) + "\n"; };
+    CargoServer server(o, spring_mass());
+    server.stop_on_signals();
+    std::thread thread([&] { server.run(); });
+    {
+        ClientOptions c;
+        c.port = server.port();
+        TcpCargoClient client(c);
+        client.advance(braking_interval(0, h));
+    }
+    ASSERT_EQ(std::raise(SIGTERM), 0);
+    thread.join();  // returns because of the signal
+    EXPECT_TRUE(contains(log, "signal 15 received, stopping")) << log;
+}
+
+TEST(Serve, ReturnsAfterMaxSessions) {
+    Watchdog watchdog;
+    ServerOptions o = test_options();
+    o.port = 0;
+    o.max_sessions = 1;
+    std::mutex mutex;
+    std::string log;
+    o.log = [&](std::string_view line) {
+        std::lock_guard lock(mutex);
+        log += std::string(line) + "\n";
+    };
+    std::thread thread([&] { serve(o, spring_mass()); });
+    // the port is ephemeral: read it from the "listening on" line
+    std::uint16_t port = 0;
+    for (int i = 0; i < 2000 && port == 0; ++i) {
+        std::this_thread::sleep_for(1ms);
+        std::lock_guard lock(mutex);
+        const auto at = log.find("listening on 127.0.0.1:");
+        if (at != std::string::npos)
+            port = static_cast<std::uint16_t>(std::stoi(log.substr(at + 23)));
+    }
+    ASSERT_NE(port, 0) << log;
+    {
+        ClientOptions c;
+        c.port = port;
+        TcpCargoClient client(c);
+        client.advance(braking_interval(0, h));
+    }
+    thread.join();
+    EXPECT_TRUE(contains(log, "session 1: client 127.0.0.1")) << log;
 }
 
 TEST(CargoServer, StopTellsTheClientInSession) {
