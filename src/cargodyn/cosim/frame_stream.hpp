@@ -49,6 +49,10 @@ class FrameStream {
     /// closes or `linger` passes (so the error frame is read, not lost to a reset), then close.
     void send_error_and_close(const ErrorMessage& error, Seconds linger) noexcept;
 
+    /// Largest state or restore_state payload accepted from now on [bytes] (0 before the
+    /// handshake, so an unauthenticated peer cannot make the server buffer a large frame).
+    void set_max_state_size(std::size_t bytes) { max_state_size_ = bytes; }
+
     /// Abort the pending operation; for a handler running on the same io_context.
     void cancel() noexcept;
     void close() noexcept;

@@ -257,13 +257,14 @@ void CargoServer::Impl::serve_session(asio::ip::tcp::socket socket, std::uint64_
     asio::error_code ec;
     const auto remote = socket.remote_endpoint(ec);
     const std::string peer = ec ? std::string("client") : "client " + endpoint_text(remote);
-    FrameStream session(io, std::move(socket), peer, options.max_state_size);
+    FrameStream session(io, std::move(socket), peer, 0);  // state frames after the handshake
     stream = &session;
     turn_away_while_busy(peer);
     std::uint64_t intervals = 0;
     info(fmt::format("cargo server on {}: session {}: {} connected", bound, number, peer));
     try {
         const std::unique_ptr<CargoModel> model = handshake(session);
+        session.set_max_state_size(options.max_state_size);
         serve_requests(session, *model, intervals);
         session.close();
         info(fmt::format("cargo server on {}: session {}: {} shut down after {} intervals", bound,

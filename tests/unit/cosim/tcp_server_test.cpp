@@ -155,6 +155,20 @@ TEST(CargoServer, OversizedFrameIsRefusedBeforeItsPayload) {
     expect_next_client_served(server);
 }
 
+TEST(CargoServer, StateFrameBeforeTheHandshakeIsRefusedFromItsHeader) {
+    Watchdog watchdog;
+    ServerThread server(test_options(), spring_mass());
+    RawClient raw(server.port());
+    // an unauthenticated restore_state of 64 KiB: not buffered, refused at once
+    const std::vector<std::uint8_t> header = {'C', 'D', 'Y', 'N', 7, 0, 0, 0, 0, 0, 1, 0};
+    raw.send(header);
+    const std::string message = expect_error_frame(raw, ErrorCode::oversized_frame);
+    EXPECT_TRUE(contains(message, "declares a payload of 65536 bytes")) << message;
+    raw.close();
+    log_after_session(server, 1);
+    expect_next_client_served(server);
+}
+
 TEST(CargoServer, GarbledMagicIsABadFrame) {
     Watchdog watchdog;
     ServerThread server(test_options(), spring_mass());
