@@ -73,7 +73,7 @@ LiquidFill fill_liquid(const geometry::TriangleMesh& mesh, const sph::SphConfig&
             const double target = *spec.mass / compartments;
             double sum = 0.0;
             while (take < layers.size() && sum + 0.5 * m * layers[take].size() < target)
-                sum += m * layers[take++].size();
+                sum += m * layers[take++].size();  // rho0 dx^3 per site: within 1 % of the mass
             if (sum < 0.5 * target && take == layers.size())
                 throw GeometryError(fmt::format(
                     "liquid mass {} kg does not fit: compartment {} holds {:.1f} kg at dx = {} m",
@@ -83,11 +83,12 @@ LiquidFill fill_liquid(const geometry::TriangleMesh& mesh, const sph::SphConfig&
         const double surface = box.min.z() + static_cast<double>(take) * dx;
         for (std::size_t k = 0; k < take; ++k)
             for (const Vec3& p : layers[k]) {
+                // every site holds the volume dx^3 at its hydrostatic density
+                const double rho = eos.density(config.density * gravity * (surface - p.z()));
                 fill.particles.add(p, range, config.density, static_cast<std::uint16_t>(r));
-                fill.particles.mass.back() = m;
+                fill.particles.mass.back() = rho * dx * dx * dx;
                 fill.particles.inertia.back() = 0.0;
-                fill.fluid.density.push_back(
-                    eos.density(config.density * gravity * (surface - p.z())));
+                fill.fluid.density.push_back(rho);
                 ++added;
             }
         if (added == 0)

@@ -23,7 +23,7 @@ struct LiquidFillSpec {
 
 /// Particles and their densities, index for index.
 struct LiquidFill {
-    particles::ParticleSet particles;  ///< material = compartment index, mass = rho0 dx^3
+    particles::ParticleSet particles;  ///< material = compartment index, mass = rho dx^3
     sph::FluidState fluid;             ///< hydrostatic density rho(p = rho0 g (z_s - z))
     std::vector<double> surface_height;  ///< still free surface z_s per compartment [m, tank]
 };

@@ -1,6 +1,7 @@
 #include "cargodyn/sph/sph_step.hpp"
 
 #include "cargodyn/core/error.hpp"
+#include "cargodyn/sph/boundary_particles.hpp"
 
 #include <fmt/core.h>
 
@@ -47,9 +48,9 @@ void SphConfig::validate() const {
     require(wall_damping_ratio >= 0.0, "wall_damping_ratio", wall_damping_ratio, ">= 0");
     require(skin_fraction > 0.0 && skin_fraction <= 1.0, "skin_fraction", skin_fraction,
             "in (0, 1]");
-    if (wall != PenaltyWall::keyword)
-        throw SimulationError(
-            fmt::format("SPH: unknown wall method '{}', expected '{}'", wall, PenaltyWall::keyword));
+    if (wall != PenaltyWall::keyword && wall != "particles")
+        throw SimulationError(fmt::format(
+            "SPH: unknown wall method '{}', expected 'particles' or 'penalty'", wall));
 }
 
 namespace {
@@ -59,7 +60,7 @@ particles::NeighborGrid make_grid(const SphConfig& c, const geometry::TriangleMe
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
     Vec3 hi = -lo;
     for (const Vec3& p : mesh.vertices) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    const double margin = c.domain_margin > 0.0 ? c.domain_margin : support;
+    const double margin = c.domain_margin > 0.0 ? c.domain_margin : 1.5 * support;
     return {lo - Vec3::Constant(margin), hi + Vec3::Constant(margin), 0.5 * support,
             c.skin_fraction * support};
 }
@@ -85,14 +86,30 @@ const SphConfig& validated(const SphConfig& c) {
 
 }  // namespace
 
+static BoundaryParticles boundary_for(const SphConfig& c, const geometry::TriangleMesh& mesh,
+                               double support) {
+    if (c.wall != "particles") return {};
+    // layers as thick as the kernel support
+    return sample_boundary(mesh, c.spacing, support);
+}
+
 SphStep::SphStep(const SphConfig& config, const geometry::TriangleMesh& mesh)
     : config_(validated(config)),
       kernel_(make_kernel(config.kernel, config.smoothing_length())),
       eos_{config.density, config.speed_of_sound, config.gamma},
       wall_(PenaltyWall::make(config.spacing, config.density, config.speed_of_sound,
                               config.wall_stiffness_factor, config.wall_damping_ratio)),
-      walls_(mesh, wall_.radius),
-      grid_(make_grid(config, mesh, support_radius(kernel_))) {}
+      particles_wall_(config.wall == "particles"),
+      // with boundary particles the penalty is a backstop at a quarter spacing that stops a fast
+      // particle from crossing the wall
+      walls_(mesh, particles_wall_ ? 0.25 * config.spacing : wall_.radius),
+      boundary_(boundary_for(config, mesh, support_radius(kernel_))),
+      grid_(make_grid(config, mesh, support_radius(kernel_))),
+      boundary_list_(boundary_.x, (1.0 + config.skin_fraction) * support_radius(kernel_)) {
+    if (particles_wall_) wall_.radius = 0.25 * config.spacing;
+    boundary_p_.assign(boundary_.size(), 0.0);
+    boundary_rho_.assign(boundary_.size(), config.density);
+}
 
 void SphStep::prime(ParticleSet& set, FluidState& fluid, const FrameLoads& loads,
                     double damping_rate) {
@@ -157,6 +174,13 @@ void SphStep::evaluate(ParticleSet& set, FluidState& fluid, const FrameLoads& lo
     }
     {
         StageTimer t(stage_seconds_, Stage::wall_forces);
+        if (particles_wall_)
+            std::visit(
+                [&](const auto& k) {
+                    boundary_pressure(set, fluid, k, loads);
+                    boundary_rates(set, fluid, k);
+                },
+                kernel_);
         wall_forces(set);
     }
     {
@@ -168,11 +192,9 @@ void SphStep::evaluate(ParticleSet& set, FluidState& fluid, const FrameLoads& lo
 
 void SphStep::update_neighbors(ParticleSet& set, FluidState& fluid, bool may_sort) {
     if (!grid_.needs_rebuild(set.x)) return;
-    if (may_sort) {
-        const auto order = grid_.cell_order(set.x);
-        permute(set, fluid, order);
-    }
+    if (may_sort) permute(set, fluid, grid_.cell_order(set.x));
     grid_.build(set.x, set.radius);
+    if (particles_wall_) boundary_list_.build(set.x);
     const std::size_t slots = grid_.pair_count();
     slot_momentum_.resize(slots);
     slot_velocity_.resize(slots);
@@ -197,6 +219,8 @@ void SphStep::pair_rates(const ParticleSet& set, const FluidState& fluid, const 
     pressure_.resize(n);
     acc_.resize(n);
     drho_.resize(n);
+    wall_force_.assign(n, Vec3::Zero());
+    wall_moment_.assign(n, Vec3::Zero());
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) pressure_[i] = eos_.pressure(rho[i]);
     const double* p = pressure_.data();
@@ -242,8 +266,7 @@ void SphStep::pair_rates(const ParticleSet& set, const FluidState& fluid, const 
 
             // continuity, eq. 3, and delta-SPH diffusion with the hydrostatic part removed, eq. 8
             slot_velocity_[s] = f * vr;
-            const double rho_ji = rho[j] - rho[i] + hydrostatic.dot(r);
-            slot_diffusion_[s] = diffusion * rho_ji * f;
+            slot_diffusion_[s] = diffusion * (rho[j] - rho[i] + hydrostatic.dot(r)) * f;
         }
     }
     max_mu_ = max_mu;
@@ -269,18 +292,107 @@ void SphStep::pair_rates(const ParticleSet& set, const FluidState& fluid, const 
     }
 }
 
+template <class K>
+void SphStep::boundary_pressure(const ParticleSet& set, const FluidState& fluid, const K& kernel,
+                                const FrameLoads& loads) {
+    const auto offsets = boundary_list_.reverse_offsets();
+    const auto fluid_of = boundary_list_.reverse_fluid();
+    const Vec3 g = loads.gravity_tank - loads.acceleration_tank;
+    const Vec3& omega = loads.angular_velocity_tank;
+    const Vec3& alpha = loads.angular_acceleration_tank;
+    const double support2 = kernel.support_radius * kernel.support_radius;
+
+    // Adami et al. 2012, eq. 27: p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf) /
+    // sum_f W_wf over the fluid neighbours f of w, with g - a_w the body field of the frame at x_w
+    // (sph_walls.md, eq. 5)
+#pragma omp parallel for schedule(static)
+    for (std::size_t w = 0; w < boundary_.size(); ++w) {
+        const Vec3& xw = boundary_.x[w];
+        const Vec3 body = g - alpha.cross(xw) - omega.cross(omega.cross(xw));
+        double sum_w = 0.0, sum_p = 0.0, sum_rho_r = 0.0;
+        for (std::uint32_t k = offsets[w]; k < offsets[w + 1]; ++k) {
+            const std::uint32_t f = fluid_of[k];
+            if (set.material[f] != boundary_.region[w]) continue;
+            const Vec3 r = xw - set.x[f];
+            const double r2 = r.squaredNorm();
+            if (r2 >= support2) continue;
+            const double wk = kernel.value(std::sqrt(r2));
+            sum_w += wk;
+            sum_p += pressure_[f] * wk;
+            sum_rho_r += fluid.density[f] * wk * body.dot(r);
+        }
+        // no fluid nearby, or suction: a wall does not pull the fluid
+        const double p = sum_w > 0.0 ? std::max(0.0, (sum_p + sum_rho_r) / sum_w) : 0.0;
+        boundary_p_[w] = p;
+        boundary_rho_[w] = eos_.density(p);
+    }
+}
+
+template <class K>
+void SphStep::boundary_rates(const ParticleSet& set, const FluidState& fluid, const K& kernel) {
+    const std::size_t n = set.size();
+    const auto offsets = boundary_list_.offsets();
+    const auto partner = boundary_list_.partner();
+    const double h = kernel.smoothing_length;
+    const double support2 = kernel.support_radius * kernel.support_radius;
+    const double eta2 = 0.01 * h * h;
+    const double c0 = eos_.speed_of_sound;
+    const double alpha = config_.artificial_viscosity;
+    const double nu = config_.kinematic_viscosity;
+    const double volume = config_.spacing * config_.spacing * config_.spacing;
+    double max_mu = max_mu_;
+
+    // fluid-boundary pairs: the pair terms of pair_rates with the boundary particle at rest in
+    // the tank frame (v_w = 0, no-slip for the viscous terms), its pressure from eq. 27 and no
+    // density diffusion; the reaction acts on the tank at x_w (sph_walls.md, eq. 6)
+#pragma omp parallel for schedule(dynamic, 128) reduction(max : max_mu)
+    for (std::size_t i = 0; i < n; ++i) {
+        const double rho_i = fluid.density[i];
+        const double pi_term = pressure_[i] / (rho_i * rho_i);
+        const Vec3& vi = set.v[i];
+        Vec3 a = Vec3::Zero(), moment = Vec3::Zero();
+        double d = 0.0;
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+            const std::uint32_t w = partner[k];
+            if (boundary_.region[w] != set.material[i]) continue;
+            const Vec3 r = set.x[i] - boundary_.x[w];
+            const double r2 = r.squaredNorm();
+            if (r2 >= support2) continue;
+            const double f = kernel.gradient_factor(std::sqrt(r2));
+            const double vr = vi.dot(r);
+            const double mu = h * vr / (r2 + eta2);
+            max_mu = std::max(max_mu, std::abs(mu));
+            const double rho_w = boundary_rho_[w];
+            const double mw = rho_w * volume;  // a boundary particle holds the volume dx^3
+            double coefficient = pi_term + boundary_p_[w] / (rho_w * rho_w);
+            if (vr < 0.0) coefficient -= alpha * c0 * mu / (0.5 * (rho_i + rho_w));
+            Vec3 g = (coefficient * f) * r;
+            if (nu > 0.0) g -= (4.0 * nu * f * r2 / ((rho_i + rho_w) * (r2 + eta2))) * vi;
+            const Vec3 on_wall = (set.mass[i] * mw) * g;  // = -(force on i)
+            a -= mw * g;
+            moment += boundary_.x[w].cross(on_wall);
+            wall_force_[i] += on_wall;
+            d += mw * f * vr;
+        }
+        acc_[i] += a;
+        drho_[i] += d;
+        wall_moment_[i] += moment;
+    }
+    max_mu_ = max_mu;
+}
+
 void SphStep::wall_forces(const ParticleSet& set) {
     const std::size_t n = set.size();
-    wall_force_.resize(n);
-    wall_moment_.resize(n);
     std::size_t touching = 0;
 
-    // penalty contact with the tank mesh, sph_walls.md eq. 1
+    // penalty contact with the tank mesh, sph_walls.md eq. 1 (for boundary particles the
+    // backstop)
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : touching)
     for (std::size_t i = 0; i < n; ++i) {
         constexpr int max_contacts = 8;
         geometry::WallContact contacts[max_contacts];
         const int found = walls_.find_contacts(set.x[i], wall_.radius, contacts, max_contacts);
+        if (found == 0) continue;
         Vec3 on_wall = Vec3::Zero(), moment = Vec3::Zero();
         for (int c = 0; c < found; ++c) {
             const geometry::WallContact& k = contacts[c];
@@ -289,10 +401,10 @@ void SphStep::wall_forces(const ParticleSet& set) {
             on_wall -= f;
             moment -= k.point.cross(f);
         }
-        if (found > 0) ++touching;
+        ++touching;
         acc_[i] -= on_wall / set.mass[i];
-        wall_force_[i] = on_wall;
-        wall_moment_[i] = moment;
+        wall_force_[i] += on_wall;
+        wall_moment_[i] += moment;
     }
     wall_contacts_ = touching;
 

@@ -13,7 +13,9 @@
 // rate evaluations (predictor state and midpoint); the rates of the end state are computed at the
 // end of the step, so they also give the next step size and the next predictor. The particle set
 // is re-sorted by cell only at step ends (where nothing else refers to old indices); at the
-// midpoint the list is rebuilt in place when the skin requires it.
+// midpoint the list is rebuilt in place when the skin requires it. Boundary particles have their
+// own list (BoundaryNeighbors), rebuilt with the fluid's, whose pairs belong to the fluid
+// particle alone, so they need no scatter.
 #pragma once
 
 #include "cargodyn/core/rigid_motion.hpp"
@@ -21,6 +23,8 @@
 #include "cargodyn/geometry/triangle_mesh.hpp"
 #include "cargodyn/particles/neighbor_grid.hpp"
 #include "cargodyn/particles/particle_set.hpp"
+#include "cargodyn/sph/boundary_neighbors.hpp"
+#include "cargodyn/sph/boundary_particles.hpp"
 #include "cargodyn/sph/fluid_state.hpp"
 #include "cargodyn/sph/kernel.hpp"
 #include "cargodyn/sph/penalty_wall.hpp"
@@ -49,7 +53,9 @@ struct SphConfig {
     double kinematic_viscosity = 0.0;    ///< laminar nu (Morris 1997), 0 = off [m^2/s]
     double density_diffusion = 0.1;      ///< delta-SPH coefficient delta, 0 = off [-]
     double courant = 0.2;                ///< C in dt = C min(dt_f, dt_cv, dt_nu) [-]
-    std::string wall = std::string(PenaltyWall::keyword);  ///< wall method (only "penalty")
+    /// Wall method: "particles" (boundary particles, Adami et al. 2012, the default chosen by
+    /// validation, sph_walls.md) or "penalty" (particle-mesh penalty force, as for DEM).
+    std::string wall = "particles";
     double wall_stiffness_factor = 1.0;  ///< k = factor rho0 c0^2 dx [-]
     double wall_damping_ratio = 0.5;     ///< zeta of the wall spring-dashpot [-]
     double skin_fraction = 0.2;          ///< Verlet skin / kernel support [-]
@@ -92,8 +98,13 @@ public:
     /// Acceleration [m/s^2, tank frame] and density rate [kg/m^3/s] at the current state.
     std::span<const Vec3> acceleration() const { return acc_; }
     std::span<const double> density_rate() const { return drho_; }
-    /// Number of particles that touch a wall at the last evaluation.
+    /// Number of fluid particles with a penalty contact at the last evaluation.
     std::size_t wall_contact_count() const { return wall_contacts_; }
+    /// Boundary particles (empty for the penalty wall method).
+    const BoundaryParticles& boundary() const { return boundary_; }
+    /// Extrapolated pressure of each boundary particle at the last evaluation [Pa].
+    std::span<const double> boundary_pressure() const { return boundary_p_; }
+    bool uses_boundary_particles() const { return particles_wall_; }
 
     const SphConfig& config() const { return config_; }
     const Kernel& kernel() const { return kernel_; }
@@ -113,6 +124,12 @@ private:
     template <class K>
     void pair_rates(const particles::ParticleSet& set, const FluidState& fluid, const K& kernel,
                     const Vec3& g_eff);
+    template <class K>
+    void boundary_pressure(const particles::ParticleSet& set, const FluidState& fluid,
+                           const K& kernel, const FrameLoads& loads);
+    template <class K>
+    void boundary_rates(const particles::ParticleSet& set, const FluidState& fluid,
+                        const K& kernel);
     void wall_forces(const particles::ParticleSet& set);
     void body_forces(const particles::ParticleSet& set, const FrameLoads& loads,
                      double damping_rate);
@@ -122,8 +139,13 @@ private:
     Kernel kernel_;
     TaitEquation eos_;
     PenaltyWall wall_;
+    bool particles_wall_;
     geometry::MeshContactGrid walls_;
+    BoundaryParticles boundary_;
     particles::NeighborGrid grid_;
+    BoundaryNeighbors boundary_list_;
+    std::vector<double> boundary_p_;    ///< extrapolated boundary pressure [Pa]
+    std::vector<double> boundary_rho_;  ///< its density by the Tait equation [kg/m^3]
 
     // per pair slot of the half list
     std::vector<Vec3> slot_momentum_;    ///< G: a_i -= m_j G, a_j += m_i G [Pa m^3/kg^2/m^4]

@@ -1,0 +1,125 @@
+// SphStep: conservation by the pair terms; boundary sampling; configuration checks.
+// References: antisymmetric central pair forces conserve linear and angular momentum exactly
+// (Monaghan 1992, section 2.4), so a free blob keeps both to round-off (1e-12 relative); the
+// predictor-corrector of a time-reversible-free scheme without dissipation (alpha = delta = 0)
+// conserves energy to second order: halving dt divides the drift by about four (tolerance: a
+// ratio of at least 3).
+#include "cargodyn/sph/sph_step.hpp"
+
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/geometry/tank_builders.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace cargodyn::sph {
+namespace {
+
+/// A cube of 6^3 particles with random velocities in the middle of a large box, no gravity;
+/// penalty walls (no boundary particles to sample for a box this large).
+struct Blob {
+    geometry::TriangleMesh tank = geometry::make_box_tank(1.0, 1.0, 1.0, 1, 0.0);
+    SphConfig config;
+    particles::ParticleSet set;
+    FluidState fluid;
+
+    explicit Blob(double alpha = 0.02, double delta = 0.1, const char* wall = "penalty") {
+        config.spacing = 0.01;
+        config.speed_of_sound = 10.0;
+        config.artificial_viscosity = alpha;
+        config.density_diffusion = delta;
+        config.wall = wall;
+        std::mt19937_64 rng(3);
+        std::uniform_real_distribution<double> u(-0.2, 0.2);
+        for (int i = 0; i < 6; ++i)
+            for (int j = 0; j < 6; ++j)
+                for (int k = 0; k < 6; ++k) {
+                    set.add(0.01 * Vec3(i, j, k), 0.01, 1000.0);
+                    set.mass.back() = config.particle_mass();
+                    set.v.back() = Vec3(u(rng), u(rng), u(rng));
+                    fluid.density.push_back(1000.0 * (1.0 + 0.002 * u(rng)));
+                }
+    }
+};
+
+Vec3 momentum(const particles::ParticleSet& s) {
+    Vec3 p = Vec3::Zero();
+    for (std::size_t i = 0; i < s.size(); ++i) p += s.mass[i] * s.v[i];
+    return p;
+}
+
+Vec3 angular_momentum(const particles::ParticleSet& s) {
+    Vec3 l = Vec3::Zero();
+    for (std::size_t i = 0; i < s.size(); ++i) l += s.mass[i] * s.x[i].cross(s.v[i]);
+    return l;
+}
+
+void run(Blob& b, SphStep& step, int steps, double dt) {
+    const FrameLoads none;
+    step.prime(b.set, b.fluid, none);
+    for (int k = 0; k < steps; ++k) step.step(b.set, b.fluid, none, none, dt);
+}
+
+TEST(SphStep, FreeBlobConservesMomentumAndAngularMomentum) {
+    constexpr double tolerance = 1e-12;
+    Blob b;
+    const double scale = particles::total_mass(b.set) * 0.2;  // [kg m/s]
+    const Vec3 p0 = momentum(b.set), l0 = angular_momentum(b.set);
+    SphStep step(b.config, b.tank);
+    run(b, step, 200, 2e-4);
+    EXPECT_LT((momentum(b.set) - p0).norm(), tolerance * scale);
+    EXPECT_LT((angular_momentum(b.set) - l0).norm(), tolerance * scale * 0.1);
+    EXPECT_EQ(step.wall_wrench().force, Vec3::Zero());  // far from every wall
+}
+
+TEST(SphStep, EnergyDriftIsSecondOrderWithoutDissipation) {
+    constexpr double minimum_ratio = 3.0;
+    double drift[2];
+    for (int refine = 0; refine < 2; ++refine) {
+        Blob b(0.0, 0.0);
+        SphStep step(b.config, b.tank);
+        const double e0 = fluid_energy(b.set, b.fluid, step.equation_of_state());
+        const double dt = 4e-4 / (1 << refine);
+        run(b, step, 100 << refine, dt);
+        drift[refine] = std::abs(fluid_energy(b.set, b.fluid, step.equation_of_state()) - e0);
+    }
+    EXPECT_GT(drift[0], 0.0);
+    EXPECT_GT(drift[0] / drift[1], minimum_ratio) << drift[0] << " " << drift[1];
+}
+
+TEST(BoundaryParticles, ThreeLayersBehindEveryWallOfABox) {
+    const double dx = 0.01;
+    const auto tank = geometry::make_box_tank(0.1, 0.05, 0.08, 1, 0.0);
+    const auto b = sample_boundary(tank, dx, 3 * dx);
+    // sites dx/2, 3dx/2, 5dx/2 behind each wall, edges and corners within 3 dx of the surface
+    int expected = 0;
+    for (int i = -3; i < 13; ++i)
+        for (int j = -3; j < 8; ++j)
+            for (int k = -3; k < 11; ++k) {
+                const auto out = [](int n, int count) {
+                    return n < 0 ? -n - 0.5 : (n >= count ? n - count + 0.5 : 0.0);
+                };
+                const double d = std::sqrt(std::pow(out(i, 10), 2) + std::pow(out(j, 5), 2) +
+                                           std::pow(out(k, 8), 2));
+                if (d > 0.0 && d < 3.0) ++expected;
+            }
+    EXPECT_EQ(static_cast<int>(b.size()), expected);
+    for (const Vec3& p : b.x)
+        EXPECT_FALSE((p.cwiseAbs().array() < Vec3(0.05, 0.025, 0.04).array()).all());
+}
+
+TEST(SphConfig, RejectsOutOfRangeValues) {
+    SphConfig c;
+    c.speed_of_sound = 0.0;
+    EXPECT_THROW(c.validate(), SimulationError);
+    c = SphConfig{};
+    c.wall = "ghost";
+    EXPECT_THROW(c.validate(), SimulationError);
+    c = SphConfig{};
+    c.kernel = "gaussian";
+    EXPECT_THROW(SphStep(c, geometry::make_box_tank(1, 1, 1, 1, 0)), SimulationError);
+}
+
+}  // namespace
+}  // namespace cargodyn::sph
