@@ -71,6 +71,7 @@ void write_settled_state(const scenario::Scenario& s, const SettledCargo& settle
     o["inertia_about_cog_kg_m2"] = std::move(rows);
     o["time_step_s"] = cargo.time_step();
     o["from_checkpoint"] = settled.from_checkpoint;
+    o["from_cache"] = settled.from_cache;
     o["settling_time_s"] = settled.settling.time;
     o["settling_converged"] = settled.settling.converged;
     o["settling_kinetic_energy_J"] = settled.settling.kinetic_energy;
@@ -152,7 +153,8 @@ RunReport run_prescribed_motion(const scenario::Scenario& s, SettledCargo& settl
     o["threads"] = s.run.threads;
     o["settling"] = io::JsonValue::Object{{"time_s", settled.settling.time},
                                           {"converged", settled.settling.converged},
-                                          {"from_checkpoint", settled.from_checkpoint}};
+                                          {"from_checkpoint", settled.from_checkpoint},
+                                          {"from_cache", settled.from_cache}};
     o["peak_abs_force_world_x_N"] = peak_force_x;
     o["peak_abs_force_world_y_N"] = peak_force_y;
     o["mean_force_world_last_quarter_N"] = io::JsonValue::Array{late_force.x(), late_force.y(), late_force.z()};

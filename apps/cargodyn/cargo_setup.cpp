@@ -8,6 +8,10 @@
 
 #include <fmt/core.h>
 
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+
 namespace cargodyn::app {
 
 using scenario::Scenario;
@@ -117,13 +121,38 @@ std::string fingerprint(const Scenario& s) {
         s.settling.max_time, s.settling.min_time);
 }
 
+std::filesystem::path settled_cache_file(const Scenario& s) {
+    std::filesystem::path dir;
+    if (const char* env = std::getenv("CARGODYN_CACHE_DIR"))
+        dir = env;
+    else if (const char* xdg = std::getenv("XDG_CACHE_HOME"))
+        dir = std::filesystem::path(xdg) / "cargodyn";
+    else
+        dir = std::filesystem::path(std::getenv("HOME") ? std::getenv("HOME") : "/tmp") / ".cache" / "cargodyn";
+    // FNV-1a of the fingerprint: stable across runs and builds (std::hash is not)
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : fingerprint(s)) h = (h ^ c) * 1099511628211ull;
+    return dir / "settled" / fmt::format("{:016x}.ckpt", h);
+}
+
 SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
     const auto tank = make_tank(s);
     const auto config = make_dem_config(s.cargo.granular);
     const double dt = time_step(s);
     SettledCargo out;
-    if (s.cargo.checkpoint) {
-        auto checkpoint = io::read_checkpoint(*s.cargo.checkpoint);
+    const auto cache = settled_cache_file(s);
+    std::optional<std::filesystem::path> source = s.cargo.checkpoint;
+    if (!source && std::filesystem::exists(cache)) {
+        // a cached state counts only if it was made from exactly this tank, cargo and settling
+        std::ifstream in(cache, std::ios::binary);
+        try {
+            if (io::read_checkpoint(in, cache.string()).fingerprint == fingerprint(s)) source = cache;
+        } catch (const IoError&) {
+        }
+        out.from_cache = source.has_value();
+    }
+    if (source) {
+        auto checkpoint = io::read_checkpoint(*source);
         auto set = checkpoint.particles;
         out.cargo = std::make_unique<cargo::ParticleCargo>(tank, std::move(set), config, dt);
         io::restore_checkpoint(*out.cargo, std::move(checkpoint));
@@ -139,6 +168,12 @@ SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
                       params.max_time, quiet);
     out.settling = cargo::settle(*out.cargo, params, [&](double t) { progress.update(t); });
     progress.finish();
+    try {
+        std::filesystem::create_directories(cache.parent_path());
+        io::write_checkpoint(cache, *out.cargo, fingerprint(s));
+    } catch (const std::exception&) {
+        // the cache is an optimisation; a read-only home must not fail the run
+    }
     if (!out.settling.converged && !quiet)
         fmt::print(stderr,
                    "cargodyn: warning: settling reached max_time = {} s before the kinetic "

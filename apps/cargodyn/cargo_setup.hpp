@@ -27,8 +27,15 @@ std::string fingerprint(const scenario::Scenario& s);
 struct SettledCargo {
     std::unique_ptr<cargo::ParticleCargo> cargo;
     cargo::SettlingResult settling;  ///< time 0 and converged when loaded from a checkpoint
-    bool from_checkpoint = false;
+    bool from_checkpoint = false;  ///< loaded, from the scenario's checkpoint or the cache
+    bool from_cache = false;       ///< loaded from the settled-state cache
 };
+
+/// Where the settled state of a scenario is cached: $CARGODYN_CACHE_DIR, else
+/// $XDG_CACHE_HOME/cargodyn, else ~/.cache/cargodyn; the file is named by the fingerprint.
+std::filesystem::path settled_cache_file(const scenario::Scenario& s);
+/// The scenario's checkpoint, else a cached settled state of the same fingerprint, else fill and
+/// settle now (and cache the result).
 SettledCargo make_settled_cargo(const scenario::Scenario& s, bool quiet);
 
 }  // namespace cargodyn::app

@@ -1,6 +1,7 @@
 // The subcommands: check, settle, run, report.
 #include "cargo_run.hpp"
 #include "cargo_setup.hpp"
+#include "coupled_run.hpp"
 #include "commands.hpp"
 
 #include "cargodyn/core/error.hpp"
@@ -82,10 +83,15 @@ int run(const std::filesystem::path& file, const std::filesystem::path& out,
         if (!options.quiet) fmt::print("results in {}\n", out.string());
         return 0;
     }
-    if (s.has_vehicle)
-        throw ScenarioError(fmt::format("{}: coupled runs of a vehicle with a particle cargo are "
-                                        "not available yet",
-                                        file.string()));
+    if (s.has_vehicle) {  // the truck with a particle cargo, or with its rigid twin
+        CoupledReport coupled;
+        in_run_directory(out, [&](io::RunDirectory& dir) { coupled = run_coupled(s, dir, options.quiet); });
+        if (!options.quiet)
+            fmt::print("{} exchange intervals in {:.1f} s (cargo {:.1f} s, coupling {:.2f} s); results in {}\n",
+                       coupled.intervals, coupled.wall_seconds, coupled.cargo_seconds,
+                       coupled.coupling_seconds, out.string());
+        return 0;
+    }
     RunReport report;
     in_run_directory(out, [&](io::RunDirectory& dir) {
         auto settled = make_settled_cargo(s, options.quiet);

@@ -12,27 +12,34 @@ ParticleCargo::ParticleCargo(geometry::TriangleMesh tank, particles::ParticleSet
       dt_(dt),
       gravity_world_(gravity_world) {}
 
-Wrench ParticleCargo::advance(double t_end, const MotionFunction& motion, double damping_rate) {
+Wrench ParticleCargo::advance(double t_end, const MotionFunction& motion, double damping_rate,
+                              Wrench* mean_world) {
     const double span = t_end - time_;
     if (!primed_) {
         dem_.prime(set_, make_frame_loads(motion(time_), gravity_world_), damping_rate);
         primed_ = true;
     }
-    if (span <= 0.0) return dem_.wall_wrench();
+    if (span <= 0.0) {
+        if (mean_world) *mean_world = rotate(motion(time_).rotation_tank_to_world, dem_.wall_wrench());
+        return dem_.wall_wrench();
+    }
     // equal steps that land on t_end exactly, none longer than dt
     const auto n = static_cast<std::size_t>(std::ceil(span / dt_ * (1.0 - 1e-12)));
     const double h = span / static_cast<double>(n);
     const double start = time_;
-    Wrench sum;
+    Wrench sum, sum_world;
     for (std::size_t k = 1; k <= n; ++k) {
         const double t = k == n ? t_end : start + static_cast<double>(k) * h;
-        dem_.step(set_, make_frame_loads(motion(t), gravity_world_), h, damping_rate);
+        const TankMotion m = motion(t);
+        dem_.step(set_, make_frame_loads(m, gravity_world_), h, damping_rate);
         time_ = t;
         ++steps_;
-        sum.force += dem_.wall_wrench().force;
-        sum.torque += dem_.wall_wrench().torque;
+        sum += dem_.wall_wrench();
+        if (mean_world) sum_world += rotate(m.rotation_tank_to_world, dem_.wall_wrench());
     }
-    return {sum.force / static_cast<double>(n), sum.torque / static_cast<double>(n)};
+    const double inv = 1.0 / static_cast<double>(n);
+    if (mean_world) *mean_world = {sum_world.force * inv, sum_world.torque * inv};
+    return {sum.force * inv, sum.torque * inv};
 }
 
 void ParticleCargo::restore(double time, std::span<const Vec3> positions_at_build,

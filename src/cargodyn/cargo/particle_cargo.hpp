@@ -23,7 +23,10 @@ public:
     /// Advance from time() to t_end [s] under `motion`, landing on t_end exactly (the last steps
     /// of the span share it equally). Returns the wall wrench averaged over the span [N, N m,
     /// tank frame, about the tank-frame origin]. `damping_rate` [1/s] is for settling.
-    Wrench advance(double t_end, const MotionFunction& motion, double damping_rate = 0.0);
+    /// `mean_world`, if given, receives the same mean with each step's wrench turned into world
+    /// coordinates by that step's tank orientation.
+    Wrench advance(double t_end, const MotionFunction& motion, double damping_rate = 0.0,
+                   Wrench* mean_world = nullptr);
 
     double time() const { return time_; }
     void set_time(double t) { time_ = t; }

@@ -77,6 +77,7 @@ public:
     }
     const particles::NeighborGrid& neighbors() const { return grid_; }
     const ContactLawTable& law() const { return law_; }
+    const DemConfig& config() const { return config_; }
 
     /// History for a checkpoint: pair springs and the positions the neighbour list was built at.
     std::vector<PairHistoryEntry> pair_history(const particles::ParticleSet& set) const;

@@ -16,7 +16,7 @@ constexpr char magic[8] = {'C', 'D', 'Y', 'N', 'C', 'K', 'P', 'T'};
 
 class Writer {
   public:
-    explicit Writer(std::ofstream& out) : out_(out) {}
+    explicit Writer(std::ostream& out) : out_(out) {}
     template <class T>
     void pod(const T& v) {
         out_.write(reinterpret_cast<const char*>(&v), sizeof(T));
@@ -29,12 +29,12 @@ class Writer {
     }
 
   private:
-    std::ofstream& out_;
+    std::ostream& out_;
 };
 
 class Reader {
   public:
-    Reader(std::ifstream& in, const std::filesystem::path& file) : in_(in), file_(file) {}
+    Reader(std::istream& in, const std::string& file) : in_(in), file_(file) {}
     template <class T>
     T pod(const char* what) {
         T v;
@@ -47,7 +47,7 @@ class Reader {
         const auto n = pod<std::uint64_t>(what);
         if (expected != ~0ull && n != expected)
             throw IoError(fmt::format("{}: checkpoint field '{}' has {} entries, expected {}",
-                                      file_.string(), what, n, expected));
+                                      file_, what, n, expected));
         if (n > (1ull << 34)) fail(what);
         std::vector<T> v(n);
         in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
@@ -56,15 +56,33 @@ class Reader {
     }
     [[noreturn]] void fail(const char* what) const {
         throw IoError(fmt::format("{}: checkpoint is truncated or corrupt (while reading '{}')",
-                                  file_.string(), what));
+                                  file_, what));
     }
 
   private:
-    std::ifstream& in_;
-    const std::filesystem::path& file_;
+    std::istream& in_;
+    const std::string& file_;
 };
 
 }  // namespace
+
+void write_checkpoint(std::ostream& out, const cargo::ParticleCargo& cargo,
+                      const std::string& fingerprint) {
+    Writer w(out);
+    out.write(magic, sizeof magic);
+    w.pod(checkpoint_version);
+    w.pod(cargo.time());
+    w.pod(cargo.time_step());
+    std::vector<char> text(fingerprint.begin(), fingerprint.end());
+    w.array(text);
+    const auto& p = cargo.particles();
+    w.array(p.x), w.array(p.v), w.array(p.omega), w.array(p.wall_history);
+    w.array(p.force), w.array(p.torque), w.array(p.radius), w.array(p.mass);
+    w.array(p.inertia), w.array(p.material), w.array(p.id);
+    const auto at_build = cargo.dem().positions_at_build();
+    w.array(std::vector<Vec3>(at_build.begin(), at_build.end()));
+    w.array(cargo.dem().pair_history(p));
+}
 
 void write_checkpoint(const std::filesystem::path& file, const cargo::ParticleCargo& cargo,
                       const std::string& fingerprint) {
@@ -72,22 +90,12 @@ void write_checkpoint(const std::filesystem::path& file, const cargo::ParticleCa
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) throw IoError(fmt::format("{}: cannot create checkpoint", tmp));
-        Writer w(out);
-        out.write(magic, sizeof magic);
-        w.pod(checkpoint_version);
-        w.pod(cargo.time());
-        w.pod(cargo.time_step());
-        std::vector<char> text(fingerprint.begin(), fingerprint.end());
-        w.array(text);
-        const auto& p = cargo.particles();
-        w.array(p.x), w.array(p.v), w.array(p.omega), w.array(p.wall_history);
-        w.array(p.force), w.array(p.torque), w.array(p.radius), w.array(p.mass);
-        w.array(p.inertia), w.array(p.material), w.array(p.id);
-        const auto at_build = cargo.dem().positions_at_build();
-        w.array(std::vector<Vec3>(at_build.begin(), at_build.end()));
-        w.array(cargo.dem().pair_history(p));
+        write_checkpoint(out, cargo, fingerprint);
         out.flush();
-        if (!out) throw IoError(fmt::format("{}: write failed (disk full?)", tmp));
+        if (!out) {
+            std::filesystem::remove(tmp);
+            throw IoError(fmt::format("{}: write failed (disk full?)", tmp));
+        }
     }
     std::error_code ec;
     std::filesystem::rename(tmp, file, ec);
@@ -101,16 +109,21 @@ void write_checkpoint(const std::filesystem::path& file, const cargo::ParticleCa
 CargoCheckpoint read_checkpoint(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in)
-        throw IoError(fmt::format("{}: cannot open checkpoint (file not found?)", file.string()));
+        throw IoError(
+            fmt::format("{}: cannot open checkpoint (file not found?)", file.string()));
+    return read_checkpoint(in, file.string());
+}
+
+CargoCheckpoint read_checkpoint(std::istream& in, const std::string& file) {
     char head[8];
     in.read(head, sizeof head);
     if (!in || std::memcmp(head, magic, sizeof magic) != 0)
-        throw IoError(fmt::format("{}: not a cargodyn checkpoint (bad magic)", file.string()));
+        throw IoError(fmt::format("{}: not a cargodyn checkpoint (bad magic)", file));
     Reader r(in, file);
     const auto version = r.pod<std::uint32_t>("version");
     if (version != checkpoint_version)
         throw IoError(fmt::format("{}: checkpoint version {}, this cargodyn reads version {}",
-                                  file.string(), version, checkpoint_version));
+                                  file, version, checkpoint_version));
     CargoCheckpoint c;
     c.time = r.pod<double>("time");
     c.time_step = r.pod<double>("time_step");
@@ -134,7 +147,7 @@ CargoCheckpoint read_checkpoint(const std::filesystem::path& file) {
     for (std::uint32_t id : p.id)
         if (id >= n)
             throw IoError(
-                fmt::format("{}: checkpoint particle id {} out of range", file.string(), id));
+                fmt::format("{}: checkpoint particle id {} out of range", file, id));
     return c;
 }
 

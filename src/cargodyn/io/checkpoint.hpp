@@ -5,6 +5,7 @@
 #include "cargodyn/cargo/particle_cargo.hpp"
 
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 
 namespace cargodyn::io {
@@ -20,6 +21,12 @@ struct CargoCheckpoint {
     std::vector<Vec3> positions_at_build;
     std::vector<dem::PairHistoryEntry> pair_history;
 };
+
+/// Write to a stream (the same bytes as the file).
+void write_checkpoint(std::ostream& out, const cargo::ParticleCargo& cargo,
+                      const std::string& fingerprint);
+/// Read from a stream; `label` names the source in messages.
+CargoCheckpoint read_checkpoint(std::istream& in, const std::string& label);
 
 /// Write atomically (temporary file, then rename). Throws IoError.
 void write_checkpoint(const std::filesystem::path& file, const cargo::ParticleCargo& cargo,

@@ -1,0 +1,76 @@
+#include "cargodyn/cosim/coupler.hpp"
+
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/cosim/rigid_cargo.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+
+namespace cargodyn::cosim {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+Coupler::Coupler(CargoModel& cargo, const CouplerConfig& config, const CargoProperties& rigid)
+    : cargo_(cargo), config_(config), rigid_(rigid) {
+    if (!(config.exchange_interval > 0.0))
+        throw SimulationError("co-simulation: the exchange interval must be positive");
+}
+
+void Coupler::before_vehicle_step(vehicle::Truck& truck) {
+    const auto start = std::chrono::steady_clock::now();
+    const double t = truck.time();
+    if (!started_) {
+        const double ratio = config_.exchange_interval / truck.timestep();
+        if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 0.5)
+            throw SimulationError(fmt::format(
+                "co-simulation: the exchange interval {} s is not a whole multiple of the "
+                "vehicle step {} s",
+                config_.exchange_interval, truck.timestep()));
+        started_ = true;
+        interval_start_ = t;
+        start_motion_ = truck.tank_motion();
+        truck.set_cargo_wrench(Wrench{});  // at rest the cargo and its rigid twin weigh the same
+        coupling_seconds_ += seconds_since(start);
+        return;
+    }
+    // exchange when the vehicle has reached the end of the interval
+    if (t < interval_start_ + config_.exchange_interval - 0.5 * truck.timestep()) return;
+
+    TankMotionInterval interval{interval_start_, t, start_motion_, truck.tank_motion()};
+    const auto cargo_start = std::chrono::steady_clock::now();
+    ExchangeRecord r;
+    r.time = t;
+    r.cargo = cargo_.advance(interval);
+    const double in_cargo = seconds_since(cargo_start);
+    cargo_seconds_ += in_cargo;
+    r.motion = interval.end;
+    if (config_.rigid_split) {
+        r.rigid = mean_rigid_cargo_wrench(rigid_, interval, config_.gravity_world);
+        r.applied = {r.cargo.force - r.rigid.force, r.cargo.torque - r.rigid.torque};
+    } else {
+        r.applied = r.cargo;
+    }
+    if (!r.applied.force.allFinite() || !r.applied.torque.allFinite())
+        throw SimulationError(fmt::format("co-simulation: non-finite cargo wrench at t = {} s", t));
+    truck.set_cargo_wrench(r.applied);
+    records_.push_back(r);
+    interval_start_ = t;
+    start_motion_ = interval.end;
+    coupling_seconds_ += seconds_since(start) - in_cargo;
+}
+
+vehicle::BodyMass equivalent_rigid_body(const CargoProperties& cargo, const Vec3& reference_point) {
+    vehicle::BodyMass b;
+    b.mass = cargo.mass;
+    b.centre = reference_point + cargo.centre_of_gravity;
+    b.inertia = Vec3(cargo.inertia(0, 0), cargo.inertia(1, 1), cargo.inertia(2, 2));
+    b.products = Vec3(cargo.inertia(0, 1), cargo.inertia(0, 2), cargo.inertia(1, 2));
+    return b;
+}
+
+}  // namespace cargodyn::cosim

@@ -1,0 +1,69 @@
+// The co-simulation master: advances vehicle and cargo interval by interval. The vehicle goes
+// first over an exchange interval with the cargo wrench held from the previous one; then the
+// cargo follows over the same interval, its tank motion interpolated between the two exchange
+// points, and returns the mean wrench the vehicle will hold over the next interval.
+//
+// Design note (added-mass split, docs/cosim.md): the vehicle model carries the equivalent rigid
+// cargo (same mass, centre and inertia) as a welded body, integrated implicitly with the truck;
+// the coupler hands the vehicle only the difference between the particle wrench and the wrench
+// that rigid body exerts under the same motion. A purely explicit exchange of the whole cargo
+// wrench lags the cargo's inertia by one interval and is unstable when the cargo is heavier than
+// the truck (10 t on 8 t here); the split leaves only the sloshing part explicit.
+#pragma once
+
+#include "cargodyn/cosim/cargo_model.hpp"
+#include "cargodyn/vehicle/truck.hpp"
+#include "cargodyn/vehicle/truck_parameters.hpp"
+
+#include <chrono>
+#include <vector>
+
+namespace cargodyn::cosim {
+
+struct CouplerConfig {
+    double exchange_interval = 1e-3;  ///< H [s]; a whole multiple of the vehicle step
+    Vec3 gravity_world = Vec3(0.0, 0.0, -standard_gravity);
+    /// true: the vehicle carries the rigid equivalent and gets particle minus rigid (default);
+    /// false: the vehicle carries no cargo body and gets the whole particle wrench.
+    bool rigid_split = true;
+};
+
+/// What crossed the interface at one exchange point.
+struct ExchangeRecord {
+    double time = 0.0;        ///< end of the interval [s]
+    Wrench cargo;             ///< particle cargo on the tank, mean over the interval [world]
+    Wrench rigid;             ///< the rigid equivalent under the same motion [world]
+    Wrench applied;           ///< held by the vehicle over the next interval [world]
+    TankMotion motion;        ///< tank motion at the exchange point
+};
+
+class Coupler {
+public:
+    /// `rigid` is the equivalent rigid cargo the vehicle model carries (ignored without split).
+    Coupler(CargoModel& cargo, const CouplerConfig& config, const CargoProperties& rigid);
+
+    /// Call before every vehicle step (vehicle::StepHook); exchanges at the interval ends.
+    void before_vehicle_step(vehicle::Truck& truck);
+
+    const std::vector<ExchangeRecord>& records() const { return records_; }
+    double cargo_seconds() const { return cargo_seconds_; }      ///< wall time in the cargo
+    double coupling_seconds() const { return coupling_seconds_; }  ///< wall time exchanging
+    std::size_t intervals() const { return records_.size(); }
+
+private:
+    CargoModel& cargo_;
+    CouplerConfig config_;
+    CargoProperties rigid_;
+    bool started_ = false;
+    double interval_start_ = 0.0;
+    TankMotion start_motion_;
+    std::vector<ExchangeRecord> records_;
+    double cargo_seconds_ = 0.0;
+    double coupling_seconds_ = 0.0;
+};
+
+/// The vehicle's equivalent rigid cargo body for cargo properties in the tank frame (tank axes
+/// parallel to the vehicle's), its centre placed relative to the tank reference point.
+vehicle::BodyMass equivalent_rigid_body(const CargoProperties& cargo, const Vec3& reference_point);
+
+}  // namespace cargodyn::cosim

@@ -1,0 +1,24 @@
+// The [coupling] table of a coupled run: exchange interval and transport (in process or TCP).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace cargodyn::scenario {
+
+enum class Transport { in_process, tcp };
+
+struct CouplingConfig {
+    double exchange_interval = 1e-3;  ///< H [s]
+    Transport transport = Transport::in_process;
+    std::string host = "127.0.0.1";   ///< tcp: server address
+    int port = 0;                     ///< tcp: server port
+    std::string token;                ///< tcp: shared token (required off loopback)
+    double timeout = 30.0;            ///< tcp: reply timeout [s]
+    bool rigid_split = true;          ///< vehicle carries the rigid equivalent (docs/cosim.md)
+};
+
+/// Read [coupling] (all keys optional) from a scenario file; absent table gives the defaults.
+CouplingConfig load_coupling(const std::filesystem::path& scenario_file);
+
+}  // namespace cargodyn::scenario
