@@ -34,7 +34,12 @@ void Coupler::before_vehicle_step(vehicle::Truck& truck) {
         started_ = true;
         interval_start_ = t;
         start_motion_ = truck.tank_motion();
-        truck.set_cargo_wrench(Wrench{});  // at rest the cargo and its rigid twin weigh the same
+        // first interval: with the split, particles and rigid twin weigh the same at rest;
+        // without it, the vehicle holds the rigid cargo's wrench (its weight) until the first
+        // exchange, so that the loaded truck does not start from an unloaded tank
+        truck.set_cargo_wrench(config_.rigid_split
+                                   ? Wrench{}
+                                   : rigid_cargo_wrench(rigid_, start_motion_, config_.gravity_world));
         coupling_seconds_ += seconds_since(start);
         return;
     }

@@ -39,7 +39,8 @@ struct ExchangeRecord {
 
 class Coupler {
 public:
-    /// `rigid` is the equivalent rigid cargo the vehicle model carries (ignored without split).
+    /// `rigid` is the equivalent rigid cargo the vehicle model carries; without the split, its
+    /// wrench is what the vehicle holds over the first interval, before any exchange.
     Coupler(CargoModel& cargo, const CouplerConfig& config, const CargoProperties& rigid);
 
     /// Call before every vehicle step (vehicle::StepHook); exchanges at the interval ends.
