@@ -16,10 +16,15 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
+# The demo: a truck braking at load case 3 with sloshing granulate, then with its rigid twin, and
+# the two overlaid (results/demo_compare/braking.png).
 demo: build
-	@rm -rf results/demo
-	$(BUILD)/cargodyn run scenarios/demo_braking_granular.toml -o results/demo
-	@echo "demo results in results/demo (timeseries.csv, summary.json, figures/, particles/)"
+	@rm -rf results/demo results/demo_rigid results/demo_compare
+	$(BUILD)/cargodyn run scenarios/demo_braking_lc3.toml -o results/demo
+	$(BUILD)/cargodyn run scenarios/demo_braking_lc3_rigid.toml -o results/demo_rigid
+	$(BUILD)/cargodyn compare results/demo results/demo_rigid -o results/demo_compare
+	@echo "demo results in results/demo (timeseries.csv, summary.json, cargo_wrench.csv, figures/, particles.pvd),"
+	@echo "results/demo_rigid and the comparison in results/demo_compare (braking.png, summary.md)"
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE validate_long

@@ -10,6 +10,7 @@ Run with Debian's /usr/bin/python3, which sees python3-matplotlib (architecture.
 """
 
 import csv
+import json
 import math
 import os
 import re
@@ -33,6 +34,15 @@ COMPONENT_COLOURS = {"x": "tab:red", "y": "tab:green", "z": "tab:blue"}
 
 class PlotError(Exception):
     """A run folder cannot be plotted; the message says which file and why."""
+
+
+def run_name(run_dir):
+    """The scenario's [run] name from summary.json (the folder may still have its temporary name)."""
+    try:
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            return json.load(f).get("name") or os.path.basename(os.path.normpath(run_dir))
+    except (OSError, ValueError):
+        return os.path.basename(os.path.normpath(run_dir))
 
 
 def read_timeseries(path):
@@ -106,7 +116,7 @@ def plot_run(run_dir):
         raise PlotError(f"{path}: no data rows after the header")
 
     fig, axes = plt.subplots(3, 1, sharex=True, figsize=(8.0, 9.0), constrained_layout=True)
-    fig.suptitle(f"Cargo wrench: {os.path.basename(os.path.normpath(run_dir))}")
+    fig.suptitle(f"Cargo wrench: {run_name(run_dir)}")
 
     # force and torque about the tank's reference point, world frame solid, tank frame dashed
     plot_vector_panel(axes[0], columns, units, FORCE_COLUMNS, "Force", "N")

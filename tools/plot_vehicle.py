@@ -35,7 +35,7 @@ def label(summary):
     return "v = %g m/s" % summary["entry_speed_m_s"]
 
 
-def braking_figure(runs, out):
+def braking_figure(runs, out, labels=None):
     fig, axes = plt.subplots(2, 2, figsize=(10, 7))
     panels = [
         ("rear_left_fx", "longitudinal force rear tyre [N]"),
@@ -44,8 +44,8 @@ def braking_figure(runs, out):
         ("rear_left_spin_rel", "relative angular velocity rear tyre [-]"),
     ]
     for ax, (key, title) in zip(axes.flat, panels):
-        for columns, summary in runs:
-            ax.plot(columns["time"], columns[key], label=label(summary))
+        for i, (columns, summary) in enumerate(runs):
+            ax.plot(columns["time"], columns[key], label=labels[i] if labels else label(summary))
         ax.set_title(title)
         ax.set_xlabel("time [s]")
         ax.grid(True, alpha=0.3)
@@ -55,12 +55,13 @@ def braking_figure(runs, out):
     plt.close(fig)
 
 
-def lane_change_figure(runs, out):
+def lane_change_figure(runs, out, labels=None):
     fig, axes = plt.subplots(3, 1, figsize=(8, 9))
-    for columns, summary in runs:
-        axes[0].plot(columns["time"], [r * 57.29578 for r in columns["roll"]], label=label(summary))
-        axes[1].plot(columns["x"], columns["y"], label=label(summary))
-        axes[2].plot(columns["time"], columns["rear_right_fy"], label=label(summary))
+    for i, (columns, summary) in enumerate(runs):
+        name = labels[i] if labels else label(summary)
+        axes[0].plot(columns["time"], [r * 57.29578 for r in columns["roll"]], label=name)
+        axes[1].plot(columns["x"], columns["y"], label=name)
+        axes[2].plot(columns["time"], columns["rear_right_fy"], label=name)
     axes[0].set_title("roll angle [deg]")
     axes[0].set_xlabel("time [s]")
     axes[1].set_title("lateral position of the centre of gravity [m]")

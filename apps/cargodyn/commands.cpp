@@ -1,4 +1,4 @@
-// The subcommands: check, settle, run, report.
+// The subcommands: check, settle, run, serve, compare, report.
 #include "cargo_run.hpp"
 #include "cargo_setup.hpp"
 #include "coupled_run.hpp"
@@ -11,6 +11,8 @@
 
 #include <fmt/core.h>
 #include <omp.h>
+
+#include <cstdlib>
 
 namespace cargodyn::app {
 
@@ -116,6 +118,39 @@ int report(const std::vector<std::filesystem::path>& run_dirs, const CommonOptio
         if (!draw_figures(d, options.quiet)) ++failures;
     }
     return failures == 0 ? 0 : 1;
+}
+
+}  // namespace cargodyn::app
+
+namespace cargodyn::app {
+
+int serve(const std::filesystem::path& file, const ServeOptions& serve, const CommonOptions& options) {
+    const auto s = load(file, options);
+    require_cargo_run(s);
+    ServeOptions o = serve;
+    o.quiet = options.quiet;
+    serve_cargo(s, o);
+    return 0;
+}
+
+int compare(const std::vector<std::filesystem::path>& run_dirs, const std::filesystem::path& out,
+            const CommonOptions& options) {
+    for (const auto& d : run_dirs)
+        for (const char* name : {"timeseries.csv", "summary.json"})
+            if (!std::filesystem::exists(d / name))
+                throw IoError(fmt::format("{}: not a finished vehicle run directory (no {})", d.string(), name));
+    io::RunDirectory dir(out);
+    std::string command = fmt::format("/usr/bin/python3 '{}/compare_runs.py' '{}'", CARGODYN_TOOLS_DIR,
+                                      dir.temporary().string());
+    for (const auto& d : run_dirs) command += fmt::format(" '{}'", d.string());
+    if (options.quiet) command += " >/dev/null";
+    if (std::system(command.c_str()) != 0)
+        throw IoError(fmt::format("{}: tools/compare_runs.py failed on these runs (see its message above); "
+                                  "nothing was written",
+                                  out.string()));
+    dir.commit();
+    if (!options.quiet) fmt::print("comparison in {} (figures, summary.md, summary.csv)\n", out.string());
+    return 0;
 }
 
 }  // namespace cargodyn::app

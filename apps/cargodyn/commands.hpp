@@ -17,6 +17,10 @@ int settle(const std::filesystem::path& scenario, const std::filesystem::path& o
            const CommonOptions& options);
 int run(const std::filesystem::path& scenario, const std::filesystem::path& out,
         const CommonOptions& options);
+struct ServeOptions;
+int serve(const std::filesystem::path& scenario, const ServeOptions& serve, const CommonOptions& options);
+int compare(const std::vector<std::filesystem::path>& run_dirs, const std::filesystem::path& out,
+            const CommonOptions& options);
 int report(const std::vector<std::filesystem::path>& run_dirs, const CommonOptions& options);
 
 }  // namespace cargodyn::app

@@ -4,6 +4,9 @@
 #include "cargodyn/core/progress.hpp"
 #include "cargodyn/cosim/coupler.hpp"
 #include "cargodyn/cosim/particle_cargo_model.hpp"
+#include "cargodyn/cosim/tcp_client.hpp"
+#include "cargodyn/cosim/tcp_server.hpp"
+#include "cargodyn/core/error.hpp"
 #include "cargodyn/io/csv_writer.hpp"
 #include "cargodyn/io/json_writer.hpp"
 #include "cargodyn/io/vtk_writer.hpp"
@@ -14,6 +17,7 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <optional>
 
 namespace cargodyn::app {
 
@@ -42,17 +46,95 @@ void write_exchanges(const std::vector<cosim::ExchangeRecord>& records, const st
 
 }  // namespace
 
+namespace {
+
+/// The cargo side of a coupled run: the particle model here, or the TCP client to `cargodyn serve`.
+struct CargoSide {
+    std::unique_ptr<cosim::CargoModel> model;
+    const cosim::ParticleCargoModel* local = nullptr;  ///< for particle frames; null over TCP
+    cosim::CargoProperties properties;
+};
+
+CargoSide open_cargo_side(const scenario::Scenario& s, const scenario::CouplingConfig& coupling,
+                          io::RunDirectory& dir, bool quiet) {
+    CargoSide side;
+    if (coupling.transport == scenario::Transport::tcp && s.cargo.model != scenario::CargoModelKind::rigid) {
+        cosim::ClientOptions o;
+        o.host = coupling.host;
+        o.port = static_cast<std::uint16_t>(coupling.port);
+        o.token = coupling.token;
+        o.exchange_interval = coupling.exchange_interval;
+        o.reply_timeout = coupling.timeout;
+        if (!quiet) fmt::print("connecting to the cargo server at {}:{}\n", o.host, o.port);
+        side.model = std::make_unique<cosim::TcpCargoClient>(o);
+        side.properties = side.model->properties();
+        return side;
+    }
+    auto settled = make_settled_cargo(s, quiet);
+    write_settled_state(s, settled, dir);
+    auto local = std::make_unique<cosim::ParticleCargoModel>(std::move(settled.cargo));
+    side.properties = local->properties();
+    side.local = local.get();
+    side.model = std::move(local);
+    return side;
+}
+
+/// Particle frames at the output rate, from the exchange points (in-process runs only).
+class FrameWriter {
+public:
+    FrameWriter(io::RunDirectory& dir, double frames_per_second)
+        : dir_(dir), every_(frames_per_second > 0 ? 1.0 / frames_per_second : 0.0) {
+        if (every_ > 0) pvd_.emplace(dir.path("particles.pvd"));
+    }
+    void maybe_write(const cosim::ParticleCargoModel& model) {
+        const double t = model.time();
+        if (every_ <= 0 || t + 1e-12 < frame_ * every_) return;
+        const auto& p = model.cargo().particles();
+        const std::string name = fmt::format("particles/frame_{:05d}.vtp", frame_++);
+        std::vector<std::uint64_t> id(p.id.begin(), p.id.end());
+        io::write_particles_vtp(dir_.path(name), p.x, p.radius, p.v, id);
+        pvd_->add(t, name);
+    }
+
+private:
+    io::RunDirectory& dir_;
+    double every_;
+    int frame_ = 0;
+    std::optional<io::PvdIndex> pvd_;
+};
+
+void write_cosim_json(const CoupledReport& report, const cosim::CargoProperties& properties, bool particles,
+                      const scenario::CouplingConfig& coupling, double simulated, const std::filesystem::path& file) {
+    io::JsonValue o = io::JsonValue::object();
+    o["cargo_model"] = particles ? "granular" : "rigid";
+    o["transport"] = coupling.transport == scenario::Transport::tcp ? "tcp" : "in_process";
+    o["particles"] = properties.particles;
+    o["cargo_mass_kg"] = properties.mass;
+    const Vec3& c = properties.centre_of_gravity;
+    o["cargo_cog_tank_m"] = io::JsonValue::array({c.x(), c.y(), c.z()});
+    o["exchange_interval_s"] = coupling.exchange_interval;
+    o["rigid_split"] = coupling.rigid_split;
+    o["intervals"] = report.intervals;
+    o["wall_time_s"] = report.wall_seconds;
+    o["cargo_time_s"] = report.cargo_seconds;
+    o["coupling_time_s"] = report.coupling_seconds;
+    o["vehicle_and_output_time_s"] = report.wall_seconds - report.cargo_seconds - report.coupling_seconds;
+    o["simulated_time_s"] = simulated;
+    io::write_json_file(file, o);
+}
+
+}  // namespace
+
 CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bool quiet) {
     const auto start = std::chrono::steady_clock::now();
     auto vehicle = scenario::load_vehicle_scenario(s.file);
     const auto coupling = scenario::load_coupling(s.file);
-    auto settled = make_settled_cargo(s, quiet);
-    write_settled_state(s, settled, dir);
+    auto side = open_cargo_side(s, coupling, dir, quiet);
 
     // the vehicle carries the settled cargo's rigid twin: same mass, centre and inertia
-    const auto properties = cosim::properties_of(settled.cargo->particles());
+    const auto& properties = side.properties;
     vehicle.truck.tank.cargo = cosim::equivalent_rigid_body(properties, vehicle.truck.tank.reference_point);
-    const bool particles = s.cargo.model == scenario::CargoModelKind::granular;
+    const bool particles = s.cargo.model != scenario::CargoModelKind::rigid;
     if (particles && !coupling.rigid_split) vehicle.truck.tank.cargo.mass = 1e-6 * properties.mass;
 
     CoupledReport report;
@@ -60,26 +142,16 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
     if (!particles) {
         result = vehicle::run_manoeuvre(vehicle.truck, vehicle.manoeuvre, vehicle.driver);
     } else {
-        cosim::ParticleCargoModel model(std::move(settled.cargo));
         cosim::CouplerConfig config;
         config.exchange_interval = coupling.exchange_interval;
         config.rigid_split = coupling.rigid_split;
-        cosim::Coupler coupler(model, config, properties);
-        io::PvdIndex pvd(dir.path("particles.pvd"));
-        const double frame_every = s.output.frames_per_second > 0 ? 1.0 / s.output.frames_per_second : 0.0;
-        int frame = 0;
+        cosim::Coupler coupler(*side.model, config, properties);
+        FrameWriter frames(dir, s.output.frames_per_second);
         Progress progress(fmt::format("coupled run, {} particles", properties.particles),
                           vehicle.manoeuvre.time_limit, quiet);
         const auto hook = [&](vehicle::Truck& truck) {
             coupler.before_vehicle_step(truck);
-            const double t = model.time();
-            if (frame_every > 0 && t + 1e-12 >= frame * frame_every) {
-                const auto& p = model.cargo().particles();
-                const std::string name = fmt::format("particles/frame_{:05d}.vtp", frame++);
-                std::vector<std::uint64_t> id(p.id.begin(), p.id.end());
-                io::write_particles_vtp(dir.path(name), p.x, p.radius, p.v, id);
-                pvd.add(t, name);
-            }
+            if (side.local) frames.maybe_write(*side.local);
             progress.update(truck.time());
         };
         result = vehicle::run_manoeuvre(vehicle.truck, vehicle.manoeuvre, vehicle.driver, hook);
@@ -88,28 +160,34 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
         report.cargo_seconds = coupler.cargo_seconds();
         report.coupling_seconds = coupler.coupling_seconds();
         report.intervals = coupler.intervals();
+        if (auto* client = dynamic_cast<cosim::TcpCargoClient*>(side.model.get())) client->close();
     }
     report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     scenario::write_vehicle_timeseries(result, dir.path("timeseries.csv"), vehicle.csv_precision);
     scenario::write_vehicle_summary(vehicle, result, dir.path("summary.json"));
-    io::JsonValue o = io::JsonValue::object();
-    o["cargo_model"] = particles ? "granular" : "rigid";
-    o["particles"] = properties.particles;
-    o["cargo_mass_kg"] = properties.mass;
-    o["cargo_cog_tank_m"] = io::JsonValue::array({properties.centre_of_gravity.x(), properties.centre_of_gravity.y(),
-                                                  properties.centre_of_gravity.z()});
-    o["exchange_interval_s"] = coupling.exchange_interval;
-    o["rigid_split"] = coupling.rigid_split;
-    o["intervals"] = report.intervals;
-    o["wall_time_s"] = report.wall_seconds;
-    o["cargo_time_s"] = report.cargo_seconds;
-    o["coupling_time_s"] = report.coupling_seconds;
-    o["vehicle_and_output_time_s"] = report.wall_seconds - report.cargo_seconds - report.coupling_seconds;
-    o["simulated_time_s"] = result.summary.duration;
-    io::write_json_file(dir.path("cosim.json"), o);
+    write_cosim_json(report, properties, particles, coupling, result.summary.duration, dir.path("cosim.json"));
     if (vehicle.figures) scenario::plot_vehicle_figures(dir.temporary(), quiet);
     return report;
+}
+
+void serve_cargo(const scenario::Scenario& s, const ServeOptions& options) {
+    const auto coupling = scenario::load_coupling(s.file);
+    if (!s.has_cargo || s.cargo.model == scenario::CargoModelKind::rigid)
+        throw ScenarioError(fmt::format("{}: [cargo] model: expected a particle cargo to serve, found \"rigid\"",
+                                        s.file.string()));
+    auto settled = make_settled_cargo(s, options.quiet);
+    const cosim::ParticleCargoModel settled_model(std::move(settled.cargo));
+    cosim::ServerOptions o;
+    o.address = options.address;
+    o.port = static_cast<std::uint16_t>(options.port);
+    o.token = options.token.empty() ? coupling.token : options.token;
+    o.exchange_interval = options.accept_client_interval ? 0.0 : coupling.exchange_interval;
+    o.cargo_time_step = settled_model.cargo().time_step();
+    o.max_sessions = options.max_sessions;
+    o.quiet = options.quiet;
+    // every session starts from the settled state, whatever the previous one did
+    cosim::serve(o, [&] { return std::unique_ptr<cosim::CargoModel>(settled_model.clone()); });
 }
 
 }  // namespace cargodyn::app

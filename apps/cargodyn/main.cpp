@@ -1,5 +1,6 @@
-// cargodyn command-line program: check, settle, run, report.
+// cargodyn command-line program: check, settle, run, serve, compare, report.
 #include "commands.hpp"
+#include "coupled_run.hpp"
 
 #include "cargodyn/core/error.hpp"
 
@@ -31,10 +32,24 @@ int main(int argc, char** argv) {
     run->add_option("scenario", scenario, "scenario TOML file")->required();
     run->add_option("-o,--output", out, "run directory to create")->required();
 
+    app::ServeOptions serve_options;
+    auto* serve = cli.add_subcommand("serve", "serve the scenario's settled cargo over TCP (docs/cosim-protocol.md)");
+    serve->add_option("scenario", scenario, "scenario TOML file")->required();
+    serve->add_option("-p,--port", serve_options.port, "TCP port (0: any free port, printed)")->check(CLI::Range(0, 65535));
+    serve->add_option("--address", serve_options.address, "bind address; other than loopback only with a token");
+    serve->add_option("--token", serve_options.token, "shared token the client must give (else [coupling] token)");
+    serve->add_option("--max-sessions", serve_options.max_sessions, "exit after this many sessions (0: until a signal)");
+    serve->add_flag("--accept-client-interval", serve_options.accept_client_interval,
+                    "accept the client's exchange interval instead of [coupling] exchange_interval");
+
+    auto* compare = cli.add_subcommand("compare", "overlay finished vehicle runs in figures and tabulate them");
+    compare->add_option("run_dirs", run_dirs, "run directories")->required();
+    compare->add_option("-o,--output", out, "folder to create for the figures and tables")->required();
+
     auto* report = cli.add_subcommand("report", "draw the figures of finished runs");
     report->add_option("run_dirs", run_dirs, "run directories")->required();
 
-    for (auto* sub : {check, settle, run, report}) {
+    for (auto* sub : {check, settle, run, serve, compare, report}) {
         sub->add_flag("-q,--quiet", common.quiet, "no progress output");
         sub->add_option("-j,--threads", common.threads, "OpenMP threads");
     }
@@ -44,6 +59,8 @@ int main(int argc, char** argv) {
         if (*check) return app::check(scenario, common);
         if (*settle) return app::settle(scenario, out, common);
         if (*run) return app::run(scenario, out, common);
+        if (*serve) return app::serve(scenario, serve_options, common);
+        if (*compare) return app::compare(run_dirs, out, common);
         if (*report) return app::report(run_dirs, common);
     } catch (const Error& e) {
         fmt::print(stderr, "cargodyn: error: {}\n", e.what());

@@ -2,6 +2,7 @@
 // with a clear message, their exit code, and no result folder (nor a temporary one) left behind.
 #include "cargodyn/geometry/stl.hpp"
 #include "cargodyn/geometry/tank_builders.hpp"
+#include "support/cli_runner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,35 +18,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int exit_code;
-    std::string output;
-};
+using testing_support::run_cli;
+using Result = testing_support::CliResult;
 
-Result run_cli(const std::string& args) {
-    const std::string command = std::string(CARGODYN_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string out;
-    char buffer[4096];
-    while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
-    const int status = pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-class Cli : public ::testing::Test {
+class Cli : public testing_support::CliTest {
 protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("cargodyn-cli-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    fs::path write(const std::string& name, const std::string& text) const {
-        std::ofstream(dir_ / name) << text;
-        return dir_ / name;
-    }
     /// A tiny valid scenario; `replace` edits one line of it.
     std::string scenario(const std::string& from = "", const std::string& to = "") const {
         std::string s = R"([run]
@@ -86,7 +63,6 @@ samples_per_second = 500.0
         for (const auto& e : fs::directory_iterator(dir_))
             EXPECT_EQ(e.path().filename().string().find("out"), std::string::npos) << e.path();
     }
-    fs::path dir_;
 };
 
 TEST_F(Cli, RunWritesEveryResult) {

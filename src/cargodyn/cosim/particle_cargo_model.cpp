@@ -42,6 +42,14 @@ std::vector<std::uint8_t> ParticleCargoModel::save_state() const {
     return {bytes.begin(), bytes.end()};
 }
 
+std::unique_ptr<ParticleCargoModel> ParticleCargoModel::clone() const {
+    auto copy = std::make_unique<ParticleCargoModel>(std::make_unique<cargo::ParticleCargo>(
+        cargo_->tank(), cargo_->particles(), cargo_->dem().config(), cargo_->time_step(),
+        cargo_->gravity_world()));
+    copy->restore_state(save_state());
+    return copy;
+}
+
 void ParticleCargoModel::restore_state(std::span<const std::uint8_t> state) {
     std::istringstream in(std::string(state.begin(), state.end()), std::ios::binary);
     auto checkpoint = io::read_checkpoint(in, "co-simulation state");

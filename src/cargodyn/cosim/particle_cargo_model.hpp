@@ -23,6 +23,8 @@ public:
     double time() const override { return cargo_->time(); }
 
     const cargo::ParticleCargo& cargo() const { return *cargo_; }
+    /// An independent copy in the same state (a fresh model per server session).
+    std::unique_ptr<ParticleCargoModel> clone() const;
 
 private:
     std::unique_ptr<cargo::ParticleCargo> cargo_;

@@ -1,0 +1,61 @@
+// Runs the cargodyn program from a test and captures its exit code and output; a fresh folder per
+// test with its own settled-state cache, so tests never share or pollute ~/.cache.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace cargodyn::testing_support {
+
+struct CliResult {
+    int exit_code;
+    std::string output;
+};
+
+inline CliResult run_cli(const std::string& args) {
+    const std::string command = std::string(CARGODYN_BINARY) + " " + args + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string out;
+    char buffer[4096];
+    while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+    const int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+inline std::string read_file(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+/// A test fixture with a fresh folder dir_ (removed afterwards) and CARGODYN_CACHE_DIR inside it.
+class CliTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = std::filesystem::temp_directory_path() /
+               ("cargodyn-cli-" + std::to_string(::getpid()) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::filesystem::remove_all(dir_);
+        std::filesystem::create_directories(dir_);
+        ::setenv("CARGODYN_CACHE_DIR", (dir_ / "cache").c_str(), 1);
+    }
+    void TearDown() override { std::filesystem::remove_all(dir_); }
+
+    std::filesystem::path write(const std::string& name, const std::string& text) const {
+        std::ofstream(dir_ / name) << text;
+        return dir_ / name;
+    }
+
+    std::filesystem::path dir_;
+};
+
+}  // namespace cargodyn::testing_support
