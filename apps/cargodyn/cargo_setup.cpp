@@ -111,7 +111,7 @@ std::string fingerprint(const Scenario& s) {
     return fmt::format(
         "tank shape={} l={} w={} h={} r={} n={} baffle={} seg={} mesh={}; cargo fill={} mass={} "
         "jitter={} seed={}; granular r={} rho={} law={} e={} mu={} muw={} mur={} E={} nu={} "
-        "kn={} kt/kn={} dt={}; settling c={} thr={} tmax={} tmin={}",
+        "kn={} kt/kn={} dt={}; settling v2 c={} thr={} tmax={} tmin={}",
         static_cast<int>(t.shape), t.length, t.width, t.height, t.radius, t.compartments,
         t.baffle_thickness, t.segments, t.mesh.string(), s.cargo.fill_fraction.value_or(-1),
         s.cargo.mass.value_or(-1), s.cargo.jitter, s.run.seed, g.radius, g.density,

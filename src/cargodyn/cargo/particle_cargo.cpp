@@ -60,6 +60,7 @@ SettlingResult settle(ParticleCargo& cargo, const SettlingParams& params,
     SettlingResult result;
     double previous = particles::kinetic_energy(cargo.particles());
     const double start = cargo.time();
+    double quiet_since = start;  // the rate has been below the threshold since then
     while (cargo.time() - start < params.max_time) {
         cargo.advance(cargo.time() + params.sample_interval, at_rest, params.damping_rate);
         const double energy = particles::kinetic_energy(cargo.particles());
@@ -67,7 +68,10 @@ SettlingResult settle(ParticleCargo& cargo, const SettlingParams& params,
         previous = energy;
         result.time = cargo.time() - start;
         if (on_sample) on_sample(result.time);
-        if (result.time >= params.min_time && result.energy_rate < params.energy_rate_threshold) {
+        if (result.energy_rate >= params.energy_rate_threshold) quiet_since = cargo.time();
+        const bool still = energy < params.energy_rate_threshold * params.window * scale;
+        if (result.time >= params.min_time && still &&
+            cargo.time() - quiet_since >= params.window * (1.0 - 1e-9)) {
             result.converged = true;
             break;
         }

@@ -59,10 +59,15 @@ private:
 
 struct SettlingParams {
     double damping_rate = 20.0;          ///< boosted global damping [1/s]
-    double energy_rate_threshold = 1e-3; ///< stop when |dE_kin/dt| / (m g H) < this [1/s]
+    /// Stop when |dE_kin/dt| / (m g H) stayed below this over the whole window, and the kinetic
+    /// energy itself is below threshold * window * m g H [1/s].
+    double energy_rate_threshold = 1e-3;
     double min_time = 0.2;               ///< [s]
     double max_time = 5.0;               ///< [s]
     double sample_interval = 0.01;       ///< energy sampling [s]
+    /// The rate must stay low this long [s]: a single sample passes at every maximum of the
+    /// kinetic energy, when the bed is still moving.
+    double window = 0.1;
 };
 
 struct SettlingResult {
