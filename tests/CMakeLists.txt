@@ -1,7 +1,8 @@
 include(GoogleTest)
 
 # One GoogleTest executable per test folder, linked only to the libraries it tests (so a folder
-# builds while other subsystems are being edited); each test case becomes a CTest test.
+# builds while other subsystems are being edited); each test case becomes a CTest test. Suites
+# whose name ends in Long get the label validate_long instead of the folder's label.
 function(cargodyn_test_folder folder label)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   if(NOT sources)
@@ -14,7 +15,11 @@ function(cargodyn_test_folder folder label)
   target_compile_definitions(${target} PRIVATE
     CARGODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CARGODYN_BINARY="$<TARGET_FILE:cargodyn>")
-  gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # a test suite named *Long (SphHydrostaticLong.*) runs only under `make validate`
+  gtest_discover_tests(${target} TEST_FILTER "-*Long.*"
+                       PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${target} TEST_FILTER "*Long.*"
+                       PROPERTIES LABELS validate_long DISCOVERY_TIMEOUT 60)
 endfunction()
 
 cargodyn_test_folder(unit/core unit cargodyn_core)

@@ -1,5 +1,7 @@
 #include "cargo_run.hpp"
 
+#include "liquid_run.hpp"
+
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/core/progress.hpp"
 #include "cargodyn/io/checkpoint.hpp"
@@ -56,6 +58,7 @@ io::JsonValue stage_shares(const dem::DemStep& dem) {
 
 void write_settled_state(const scenario::Scenario& s, const SettledCargo& settled,
                          io::RunDirectory& dir) {
+    if (settled.liquid) return write_settled_liquid(s, settled, dir);
     const auto& cargo = *settled.cargo;
     io::write_checkpoint(dir.path("settled.ckpt"), cargo, fingerprint(s));
     io::write_mesh_vtp(dir.path("tank.vtp"), cargo.tank().vertices, cargo.tank().triangles);
@@ -82,6 +85,7 @@ void write_settled_state(const scenario::Scenario& s, const SettledCargo& settle
 
 RunReport run_prescribed_motion(const scenario::Scenario& s, SettledCargo& settled,
                                 io::RunDirectory& dir, bool quiet) {
+    if (settled.liquid) return run_liquid_prescribed_motion(s, settled, dir, quiet);
     auto& cargo = *settled.cargo;
     const auto motion_model = make_motion(*s.motion);
     const auto motion = [&](double t) { return motion_model->at(t); };

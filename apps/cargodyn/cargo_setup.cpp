@@ -5,6 +5,7 @@
 #include "cargodyn/geometry/stl.hpp"
 #include "cargodyn/geometry/tank_builders.hpp"
 #include "cargodyn/io/checkpoint.hpp"
+#include "cargodyn/io/liquid_checkpoint.hpp"
 
 #include <fmt/core.h>
 
@@ -76,7 +77,39 @@ cargo::FillSpec make_fill(const Scenario& s) {
     return f;
 }
 
+sph::SphConfig make_sph_config(const scenario::LiquidConfig& l) {
+    sph::SphConfig c;
+    c.spacing = l.spacing;
+    c.density = l.density;
+    c.speed_of_sound = l.speed_of_sound;
+    c.gamma = l.gamma;
+    c.smoothing_ratio = l.smoothing_ratio;
+    c.kernel = std::string(l.kernel == scenario::KernelKind::cubic_spline ? sph::CubicSpline::keyword
+                                                                          : sph::WendlandC2::keyword);
+    c.artificial_viscosity = l.artificial_viscosity;
+    c.kinematic_viscosity = l.kinematic_viscosity;
+    c.density_diffusion = l.density_diffusion;
+    c.courant = l.courant;
+    c.wall = std::string(l.wall == scenario::LiquidWall::penalty ? sph::PenaltyWall::keyword
+                                                                 : sph::BoundaryParticles::keyword);
+    c.wall_stiffness_factor = l.wall_stiffness_factor;
+    c.wall_damping_ratio = l.wall_damping_ratio;
+    return c;
+}
+
+cargo::LiquidFillSpec make_liquid_fill(const Scenario& s) {
+    cargo::LiquidFillSpec f;
+    f.fill_fraction = s.cargo.fill_fraction;
+    f.mass = s.cargo.mass;
+    return f;
+}
+
+const particles::ParticleSet& settled_particles(const SettledCargo& settled) {
+    return settled.liquid ? settled.liquid->particles() : settled.cargo->particles();
+}
+
 double time_step(const Scenario& s) {
+    if (s.cargo.model == scenario::CargoModelKind::liquid) return 0.0;  // adaptive (sph.md)
     const auto& g = s.cargo.granular;
     if (g.time_step) return *g.time_step;
     return dem::stable_time_step(make_dem_config(g), g.radius, g.time_step_safety);
@@ -107,6 +140,20 @@ cargo::SettlingParams make_settling(const scenario::SettlingConfig& s) {
 
 std::string fingerprint(const Scenario& s) {
     const auto& t = s.tank;
+    if (s.cargo.model == scenario::CargoModelKind::liquid) {
+        const auto& l = s.cargo.liquid;
+        return fmt::format(
+            "tank shape={} l={} w={} h={} r={} n={} baffle={} seg={} mesh={}; cargo liquid "
+            "fill={} mass={}; sph dx={} rho={} c0={} gamma={} kernel={} h/dx={} alpha={} "
+            "delta={} nu={} C={} wall={} kw={} zw={}; settling v2 c={} thr={} tmax={} tmin={}",
+            static_cast<int>(t.shape), t.length, t.width, t.height, t.radius, t.compartments,
+            t.baffle_thickness, t.segments, t.mesh.string(), s.cargo.fill_fraction.value_or(-1),
+            s.cargo.mass.value_or(-1), l.spacing, l.density, l.speed_of_sound, l.gamma,
+            static_cast<int>(l.kernel), l.smoothing_ratio, l.artificial_viscosity,
+            l.density_diffusion, l.kinematic_viscosity, l.courant, static_cast<int>(l.wall),
+            l.wall_stiffness_factor, l.wall_damping_ratio, s.settling.damping_boost,
+            s.settling.energy_rate_threshold, s.settling.max_time, s.settling.min_time);
+    }
     const auto& g = s.cargo.granular;
     return fmt::format(
         "tank shape={} l={} w={} h={} r={} n={} baffle={} seg={} mesh={}; cargo fill={} mass={} "
@@ -135,7 +182,56 @@ std::filesystem::path settled_cache_file(const Scenario& s) {
     return dir / "settled" / fmt::format("{:016x}.ckpt", h);
 }
 
+namespace {
+
+/// The liquid counterpart of make_settled_cargo: checkpoint, cache, or fill and settle.
+SettledCargo make_settled_liquid(const Scenario& s, bool quiet) {
+    const auto tank = make_tank(s);
+    const auto config = make_sph_config(s.cargo.liquid);
+    SettledCargo out;
+    const auto cache = settled_cache_file(s);
+    std::optional<std::filesystem::path> source = s.cargo.checkpoint;
+    if (!source && std::filesystem::exists(cache)) {
+        // a cached state counts only if it was made from exactly this tank, liquid and settling
+        try {
+            if (io::read_liquid_checkpoint(cache).fingerprint == fingerprint(s)) source = cache;
+        } catch (const IoError&) {
+        }
+        out.from_cache = source.has_value();
+    }
+    if (source) {
+        auto checkpoint = io::read_liquid_checkpoint(*source);
+        out.liquid = std::make_unique<cargo::LiquidCargo>(tank, std::move(checkpoint.state), config);
+        out.liquid->set_time(0.0);
+        out.from_checkpoint = true;
+        out.settling.converged = true;
+        return out;
+    }
+    out.liquid = std::make_unique<cargo::LiquidCargo>(
+        tank, cargo::fill_liquid(tank, config, make_liquid_fill(s)), config);
+    const auto params = make_settling(s.settling);
+    Progress progress(fmt::format("settling {} SPH particles", out.liquid->particles().size()),
+                      params.max_time, quiet);
+    out.settling = cargo::settle(*out.liquid, params, [&](double t) { progress.update(t); });
+    progress.finish();
+    try {
+        std::filesystem::create_directories(cache.parent_path());
+        io::write_liquid_checkpoint(cache, *out.liquid, fingerprint(s));
+    } catch (const std::exception&) {
+        // the cache is an optimisation; a read-only home must not fail the run
+    }
+    if (!out.settling.converged && !quiet)
+        fmt::print(stderr,
+                   "cargodyn: warning: settling reached max_time = {} s before the kinetic "
+                   "energy rate fell below {} (now {:.3g}); the state is used as it is\n",
+                   params.max_time, params.energy_rate_threshold, out.settling.energy_rate);
+    return out;
+}
+
+}  // namespace
+
 SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
+    if (s.cargo.model == scenario::CargoModelKind::liquid) return make_settled_liquid(s, quiet);
     const auto tank = make_tank(s);
     const auto config = make_dem_config(s.cargo.granular);
     const double dt = time_step(s);

@@ -1,8 +1,10 @@
 #include "coupled_run.hpp"
 
 #include "cargo_run.hpp"
+#include "liquid_run.hpp"
 #include "cargodyn/core/progress.hpp"
 #include "cargodyn/cosim/coupler.hpp"
+#include "cargodyn/cosim/liquid_cargo_model.hpp"
 #include "cargodyn/cosim/particle_cargo_model.hpp"
 #include "cargodyn/cosim/tcp_client.hpp"
 #include "cargodyn/cosim/tcp_server.hpp"
@@ -52,6 +54,7 @@ namespace {
 struct CargoSide {
     std::unique_ptr<cosim::CargoModel> model;
     const cosim::ParticleCargoModel* local = nullptr;  ///< for particle frames; null over TCP
+    const cosim::LiquidCargoModel* liquid = nullptr;   ///< the same for a liquid cargo
     cosim::CargoProperties properties;
 };
 
@@ -72,6 +75,13 @@ CargoSide open_cargo_side(const scenario::Scenario& s, const scenario::CouplingC
     }
     auto settled = make_settled_cargo(s, quiet);
     write_settled_state(s, settled, dir);
+    if (settled.liquid) {
+        auto liquid = std::make_unique<cosim::LiquidCargoModel>(std::move(settled.liquid));
+        side.properties = liquid->properties();
+        side.liquid = liquid.get();
+        side.model = std::move(liquid);
+        return side;
+    }
     auto local = std::make_unique<cosim::ParticleCargoModel>(std::move(settled.cargo));
     side.properties = local->properties();
     side.local = local.get();
@@ -94,6 +104,10 @@ public:
         std::vector<std::uint64_t> id(p.id.begin(), p.id.end());
         io::write_particles_vtp(dir_.path(name), p.x, p.radius, p.v, id);
         pvd_->add(t, name);
+    }
+    void maybe_write(const cosim::LiquidCargoModel& model) {
+        if (every_ <= 0 || model.time() + 1e-12 < frame_ * every_) return;
+        write_liquid_frame(dir_, *pvd_, model.cargo(), frame_++);
     }
 
 private:
@@ -152,6 +166,7 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
         const auto hook = [&](vehicle::Truck& truck) {
             coupler.before_vehicle_step(truck);
             if (side.local) frames.maybe_write(*side.local);
+            if (side.liquid) frames.maybe_write(*side.liquid);
             progress.update(truck.time());
         };
         result = vehicle::run_manoeuvre(vehicle.truck, vehicle.manoeuvre, vehicle.driver, hook);
@@ -177,6 +192,18 @@ void serve_cargo(const scenario::Scenario& s, const ServeOptions& options) {
         throw ScenarioError(fmt::format("{}: [cargo] model: expected a particle cargo to serve, found \"rigid\"",
                                         s.file.string()));
     auto settled = make_settled_cargo(s, options.quiet);
+    if (settled.liquid) {  // the liquid steps adaptively: no fixed time step in the handshake
+        const cosim::LiquidCargoModel settled_liquid(std::move(settled.liquid));
+        cosim::ServerOptions o;
+        o.address = options.address;
+        o.port = static_cast<std::uint16_t>(options.port);
+        o.token = options.token.empty() ? coupling.token : options.token;
+        o.exchange_interval = options.accept_client_interval ? 0.0 : coupling.exchange_interval;
+        o.max_sessions = options.max_sessions;
+        o.quiet = options.quiet;
+        cosim::serve(o, [&] { return std::unique_ptr<cosim::CargoModel>(settled_liquid.clone()); });
+        return;
+    }
     const cosim::ParticleCargoModel settled_model(std::move(settled.cargo));
     cosim::ServerOptions o;
     o.address = options.address;

@@ -14,7 +14,8 @@ LiquidCargo::LiquidCargo(geometry::TriangleMesh tank, LiquidFill fill, sph::SphC
       sph_(config, tank_),
       gravity_world_(gravity_world) {}
 
-Wrench LiquidCargo::advance(double t_end, const MotionFunction& motion, double damping_rate) {
+Wrench LiquidCargo::advance(double t_end, const MotionFunction& motion, double damping_rate,
+                            Wrench* mean_world) {
     const auto loads = [&](double t) { return make_frame_loads(motion(t), gravity_world_); };
     if (!primed_ || damping_rate != primed_damping_) {
         sph_.prime(set_, fluid_, loads(time_), damping_rate);
@@ -23,9 +24,12 @@ Wrench LiquidCargo::advance(double t_end, const MotionFunction& motion, double d
     }
     const double start = time_;
     const double span = t_end - start;
-    if (span <= 0.0) return sph_.wall_wrench();
+    if (span <= 0.0) {
+        if (mean_world) *mean_world = rotate(motion(time_).rotation_tank_to_world, sph_.wall_wrench());
+        return sph_.wall_wrench();
+    }
 
-    Wrench sum;
+    Wrench sum, sum_world;
     bool last = false;
     while (!last) {
         const double remaining = t_end - time_;
@@ -38,13 +42,22 @@ Wrench LiquidCargo::advance(double t_end, const MotionFunction& motion, double d
             dt = 0.5 * remaining;  // two equal steps rather than one and a sliver
         }
         const double t_next = last ? t_end : time_ + dt;
-        sph_.step(set_, fluid_, loads(time_ + 0.5 * dt), loads(t_next), dt, damping_rate);
-        sum.force += dt * sph_.step_wall_wrench().force;
-        sum.torque += dt * sph_.step_wall_wrench().torque;
+        const TankMotion mid = motion(time_ + 0.5 * dt);
+        sph_.step(set_, fluid_, make_frame_loads(mid, gravity_world_), loads(t_next), dt,
+                  damping_rate);
+        const Wrench& w = sph_.step_wall_wrench();
+        sum.force += dt * w.force;
+        sum.torque += dt * w.torque;
+        if (mean_world) {
+            const Wrench world = rotate(mid.rotation_tank_to_world, w);
+            sum_world.force += dt * world.force;
+            sum_world.torque += dt * world.torque;
+        }
         time_ = t_next;
         last_dt_ = dt;
         ++steps_;
     }
+    if (mean_world) *mean_world = {sum_world.force / span, sum_world.torque / span};
     return {sum.force / span, sum.torque / span};
 }
 

@@ -24,7 +24,10 @@ public:
     /// split in two halves rather than leave a sliver). Returns the wall wrench averaged over the
     /// span, sum dt_k W_k / (t_end - t0) with W_k the midpoint wrench of step k [N, N m, tank
     /// frame, about the tank-frame origin]. `damping_rate` [1/s] is for settling.
-    Wrench advance(double t_end, const MotionFunction& motion, double damping_rate = 0.0);
+    /// `mean_world`, if given, receives the same mean with each step's wrench turned into world
+    /// coordinates by the tank orientation at that step's midpoint.
+    Wrench advance(double t_end, const MotionFunction& motion, double damping_rate = 0.0,
+                   Wrench* mean_world = nullptr);
 
     double time() const { return time_; }
     void set_time(double t) { time_ = t; }

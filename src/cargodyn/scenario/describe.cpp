@@ -47,8 +47,32 @@ std::string tank_text(const TankConfig& t) {
     return s;
 }
 
+std::string liquid_text(const Scenario& scenario) {
+    const CargoConfig& c = scenario.cargo;
+    const LiquidConfig& l = c.liquid;
+    std::string s = "liquid (SPH)";
+    s += c.fill_fraction ? fmt::format(", fill fraction {}", *c.fill_fraction)
+                         : fmt::format(", mass {} kg", *c.mass);
+    s += fmt::format(", spacing {} m, density {} kg/m^3", l.spacing, l.density);
+    if (const double n = estimated_particle_count(scenario); n > 0.0)
+        s += fmt::format(", about {:.0f} particles", n);
+    s += fmt::format("\n          {} h/dx {}, c0 {} m/s, gamma {}, alpha {}, delta {}, nu {} m^2/s, "
+                     "courant {}",
+                     l.kernel == KernelKind::cubic_spline ? "cubic_spline" : "wendland_c2",
+                     l.smoothing_ratio, l.speed_of_sound, l.gamma, l.artificial_viscosity,
+                     l.density_diffusion, l.kinematic_viscosity, l.courant);
+    if (l.wall == LiquidWall::penalty)
+        s += fmt::format("\n          penalty walls, stiffness factor {}, damping ratio {}",
+                         l.wall_stiffness_factor, l.wall_damping_ratio);
+    else
+        s += "\n          boundary-particle walls";
+    if (c.checkpoint) s += fmt::format("\n          checkpoint {}", c.checkpoint->string());
+    return s;
+}
+
 std::string cargo_text(const Scenario& scenario) {
     const CargoConfig& c = scenario.cargo;
+    if (c.model == CargoModelKind::liquid) return liquid_text(scenario);
     const GranularConfig& g = c.granular;
     std::string s = c.model == CargoModelKind::rigid ? "rigid (settled from granular)" : "granular";
     s += c.fill_fraction ? fmt::format(", fill fraction {}", *c.fill_fraction)
@@ -94,9 +118,13 @@ std::string motion_text(const MotionConfig& m) {
 double estimated_particle_count(const Scenario& scenario) {
     const CargoConfig& c = scenario.cargo;
     const TankConfig& t = scenario.tank;
+    const bool liquid = c.model == CargoModelKind::liquid;
     const double r = c.granular.radius;
-    const double particle_volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    if (c.mass) return *c.mass / (c.granular.density * particle_volume);
+    const double dx = c.liquid.spacing;
+    // a liquid particle holds the volume dx^3 at the full packing of a cubic lattice
+    const double particle_volume = liquid ? dx * dx * dx : 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    const double packing = liquid ? 1.0 : packing_fraction;
+    if (c.mass) return *c.mass / ((liquid ? c.liquid.density : c.granular.density) * particle_volume);
 
     // filled volume of the compartments, baffles taken out of the length
     const double f = c.fill_fraction.value_or(0.0);
@@ -112,7 +140,7 @@ double estimated_particle_count(const Scenario& scenario) {
         case TankShape::stl:
             return 0.0;
     }
-    return packing_fraction * filled / particle_volume;
+    return packing * filled / particle_volume;
 }
 
 std::string describe(const Scenario& s) {

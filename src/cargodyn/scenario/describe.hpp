@@ -11,8 +11,9 @@ namespace cargodyn::scenario {
 /// in a newline; values in SI units, the roll amplitude in degrees.
 std::string describe(const Scenario& scenario);
 
-/// Rough particle count of a granular cargo: filled volume times a random-packing fraction of
-/// 0.6 over the sphere volume; 0 when it cannot be estimated (STL tank with a fill fraction).
+/// Rough particle count: for a granular cargo the filled volume times a random-packing fraction
+/// of 0.6 over the sphere volume, for a liquid the filled volume over dx^3; 0 when it cannot be
+/// estimated (STL tank with a fill fraction).
 double estimated_particle_count(const Scenario& scenario);
 
 }  // namespace cargodyn::scenario

@@ -222,13 +222,70 @@ GranularConfig read_granular(TableReader r, double smallest_dimension) {
     return g;
 }
 
+/// `smallest_dimension` of the tank [m] bounds the spacing (0: not checked).
+LiquidConfig read_liquid(TableReader r, double smallest_dimension) {
+    static const std::vector<KindKeys> walls = {
+        {"boundary_particles", {}},
+        {"penalty", {"wall_stiffness_factor", "wall_damping_ratio"}},
+    };
+    LiquidConfig l;
+    const std::string wall = r.keyword("wall", "boundary_particles", kinds_of(walls));
+    check_kind_keys(r, "wall", wall, walls,
+                    {"wall", "spacing", "density", "speed_of_sound", "gamma", "kernel",
+                     "smoothing_ratio", "artificial_viscosity", "density_diffusion",
+                     "kinematic_viscosity", "courant"});
+
+    // the particles: spacing, reference density, equation of state
+    l.spacing = r.number("spacing", Range::positive("m"));
+    if (smallest_dimension > 0.0 && !(4.0 * l.spacing <= smallest_dimension))
+        r.fail("spacing",
+               fmt::format("at most a quarter of the smallest tank or compartment dimension, "
+                           "{:.6g} m (four particles across)",
+                           0.25 * smallest_dimension),
+               fmt::format("{} m", l.spacing));
+    l.density = r.number("density", l.density, Range::positive("kg/m^3"));
+    l.speed_of_sound = r.number("speed_of_sound", Range::positive("m/s"));
+    l.gamma = r.number("gamma", l.gamma, {1.0, 1e300, false, false, ""});
+
+    // kernel and the SPH terms
+    const std::string kernel =
+        r.keyword("kernel", "wendland_c2", {"wendland_c2", "cubic_spline"});
+    l.kernel = kernel == "cubic_spline" ? KernelKind::cubic_spline : KernelKind::wendland_c2;
+    l.smoothing_ratio = r.number("smoothing_ratio", l.smoothing_ratio, Range::closed(1.0, 2.5));
+    l.artificial_viscosity =
+        r.number("artificial_viscosity", l.artificial_viscosity, Range::non_negative());
+    l.density_diffusion =
+        r.number("density_diffusion", l.density_diffusion, Range::closed(0.0, 1.0));
+    l.kinematic_viscosity =
+        r.number("kinematic_viscosity", l.kinematic_viscosity, Range::non_negative("m^2/s"));
+    l.courant = r.number("courant", l.courant, {0.0, 0.5, true, false, ""});
+
+    // walls
+    if (wall == "penalty") {
+        l.wall = LiquidWall::penalty;
+        l.wall_stiffness_factor =
+            r.number("wall_stiffness_factor", l.wall_stiffness_factor, Range::positive());
+        l.wall_damping_ratio =
+            r.number("wall_damping_ratio", l.wall_damping_ratio, Range::non_negative());
+    } else {
+        l.wall = LiquidWall::boundary_particles;
+    }
+    r.finish();
+    return l;
+}
+
 CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
+    static const std::vector<KindKeys> models = {
+        {"granular", {"jitter", "granular"}},
+        {"rigid", {"jitter", "granular"}},
+        {"liquid", {"liquid"}},
+    };
     CargoConfig cargo;
-    const std::string model = r.keyword("model", "granular", {"granular", "liquid", "rigid"});
-    if (model == "liquid")
-        r.fail("model", "\"granular\" or \"rigid\" (the liquid model is not available yet)",
-               "string \"liquid\"");
-    cargo.model = model == "rigid" ? CargoModelKind::rigid : CargoModelKind::granular;
+    const std::string model = r.keyword("model", "granular", kinds_of(models));
+    check_kind_keys(r, "model", model, models, {"model", "fill_fraction", "mass", "checkpoint"});
+    cargo.model = model == "rigid"    ? CargoModelKind::rigid
+                  : model == "liquid" ? CargoModelKind::liquid
+                                      : CargoModelKind::granular;
 
     // exactly one of fill fraction and mass sets the amount
     cargo.fill_fraction = r.optional_number("fill_fraction", {0.0, 1.0, true, false, ""});
@@ -240,11 +297,17 @@ CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
             "needs one of 'fill_fraction' (a number in (0, 1]) or 'mass' (a number "
             "> 0 [kg]), found neither");
 
-    cargo.jitter = r.number("jitter", cargo.jitter, {0.0, 0.5, false, true, ""});
     cargo.checkpoint = r.optional_path("checkpoint");
-    cargo.granular =
-        read_granular(required_table(r, "granular", "particle radius, density and contact law"),
-                      smallest_tank_dimension(tank));
+    if (cargo.model == CargoModelKind::liquid) {
+        cargo.liquid = read_liquid(
+            required_table(r, "liquid", "particle spacing, speed of sound and the SPH terms"),
+            smallest_tank_dimension(tank));
+    } else {
+        cargo.jitter = r.number("jitter", cargo.jitter, {0.0, 0.5, false, true, ""});
+        cargo.granular =
+            read_granular(required_table(r, "granular", "particle radius, density and contact law"),
+                          smallest_tank_dimension(tank));
+    }
     r.finish();
     return cargo;
 }
@@ -354,7 +417,8 @@ Scenario load_scenario(const std::filesystem::path& file) {
     if (s.has_cargo) {
         s.tank = read_tank(required_table(top, "tank", "'shape' and its dimensions"));
         s.cargo = read_cargo(
-            required_table(top, "cargo", "'fill_fraction' or 'mass', and [cargo.granular]"),
+            required_table(top, "cargo",
+                           "'fill_fraction' or 'mass', and [cargo.granular] or [cargo.liquid]"),
             s.tank);
     }
     if (auto t = top.table("settling")) {

@@ -1,6 +1,7 @@
 // The scenario as plain structs: what scenario::load_scenario fills from a TOML file.
-// Tables follow shared/design/architecture.md: [run] [tank] [cargo] [cargo.granular] [settling]
-// [motion] [output]. All values SI; the TOML layer converts anything else.
+// Tables follow shared/design/architecture.md: [run] [tank] [cargo] [cargo.granular]
+// [cargo.liquid] [settling] [motion] [output]. All values SI; the TOML layer converts anything
+// else.
 #pragma once
 
 #include <cstdint>
@@ -55,6 +56,26 @@ struct GranularConfig {
     double skin = 0.0;                ///< Verlet skin [m]; 0 = 0.4 radius
 };
 
+enum class KernelKind { wendland_c2, cubic_spline };
+enum class LiquidWall { boundary_particles, penalty };
+
+/// [cargo.liquid]: weakly compressible SPH (docs/models/sph.md, table 1).
+struct LiquidConfig {
+    double spacing = 0.01;               ///< initial particle spacing dx [m]
+    double density = 1000.0;             ///< reference density rho0 [kg/m^3]
+    double speed_of_sound = 20.0;        ///< c0, at least 10x the largest flow speed [m/s]
+    double gamma = 7.0;                  ///< Tait exponent [-]
+    KernelKind kernel = KernelKind::wendland_c2;
+    double smoothing_ratio = 1.5;        ///< h / dx [-]
+    double artificial_viscosity = 0.02;  ///< Monaghan alpha [-]
+    double density_diffusion = 0.1;      ///< delta-SPH delta, 0 = off [-]
+    double kinematic_viscosity = 0.0;    ///< laminar nu, 0 = off [m^2/s]
+    double courant = 0.3;                ///< step-size factor C [-]
+    LiquidWall wall = LiquidWall::boundary_particles;
+    double wall_stiffness_factor = 1.0;  ///< penalty: k = factor rho0 c0^2 dx [-]
+    double wall_damping_ratio = 0.5;     ///< penalty: zeta [-]
+};
+
 enum class CargoModelKind { granular, liquid, rigid };
 
 struct CargoConfig {
@@ -63,7 +84,8 @@ struct CargoConfig {
     std::optional<double> mass;           ///< total cargo mass [kg] (alternative to fill_fraction)
     double jitter = 0.02;                 ///< lattice jitter as a fraction of the radius [-]
     std::optional<std::filesystem::path> checkpoint;  ///< start from this settled state
-    GranularConfig granular;
+    GranularConfig granular;  ///< model granular or rigid
+    LiquidConfig liquid;      ///< model liquid
 };
 
 struct SettlingConfig {

@@ -1,7 +1,7 @@
 // Fluid-boundary neighbour lists for boundary particles that are static in the tank frame: a
 // cell list of the boundary built once, queried per fluid particle when the fluid's Verlet list
 // is rebuilt, giving each fluid particle its boundary partners (CSR) and each boundary particle
-// its fluid partners (the transpose). Reference: docs/models/sph_walls.md, "Boundary particles".
+// its fluid partners (the transpose). Reference: docs/models/sph.md, "Walls".
 //
 // Design note: putting the boundary particles into the fluid's NeighborGrid would also list every
 // boundary-boundary pair (four fifths of all pairs in a thin tank, measured) and make every

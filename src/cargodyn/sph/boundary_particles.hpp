@@ -1,19 +1,22 @@
 // Fixed boundary particles sampled from the tank mesh for the generalised wall boundary condition
 // of Adami, Hu & Adams 2012 (J. Comput. Phys. 231:7057, eqs. 22-28): layers of particles behind
 // each compartment's walls, on the compartment's fill lattice, whose pressure is extrapolated from
-// the fluid each evaluation. Reference: docs/models/sph_walls.md, "Boundary particles".
+// the fluid each evaluation. Reference: docs/models/sph.md, "Walls".
 #pragma once
 
 #include "cargodyn/core/types.hpp"
 #include "cargodyn/geometry/triangle_mesh.hpp"
 
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 namespace cargodyn::sph {
 
 /// Positions of the boundary particles and the compartment each belongs to.
 struct BoundaryParticles {
+    static constexpr std::string_view keyword = "boundary_particles";  ///< wall = "..."
+
     std::vector<Vec3> x;                ///< [m, tank frame], static in the tank frame
     std::vector<std::uint16_t> region;  ///< compartment (mesh region) index
 

@@ -2,7 +2,7 @@
 // sphere of radius dx/2, with a linear spring-dashpot along the contact normal and no tangential
 // force (free slip), the approach of Fleissner, Lehnart & Eberhard 2010 (Veh. Syst. Dyn. 48:3,
 // section 2: SPH-mesh contact "handled by the same approach" as DEM-mesh contact).
-// Reference: docs/models/sph_walls.md, eq. (1)-(3).
+// Reference: docs/models/sph.md, eqs. W1-W3.
 #pragma once
 
 #include <algorithm>
@@ -20,7 +20,7 @@ struct PenaltyWall {
     double damping;    ///< c [N s/m]
 
     /// Stiffness k = factor rho0 c0^2 dx (a wall as stiff as a fluid cell of edge dx) and damping
-    /// c = 2 zeta sqrt(k m) with m = rho0 dx^3 (sph_walls.md, eq. 2).
+    /// c = 2 zeta sqrt(k m) with m = rho0 dx^3 (sph.md, eq. W2).
     static PenaltyWall make(double spacing, double density, double speed_of_sound,
                             double stiffness_factor, double damping_ratio) {
         const double k = stiffness_factor * density * speed_of_sound * speed_of_sound * spacing;

@@ -48,9 +48,10 @@ void SphConfig::validate() const {
     require(wall_damping_ratio >= 0.0, "wall_damping_ratio", wall_damping_ratio, ">= 0");
     require(skin_fraction > 0.0 && skin_fraction <= 1.0, "skin_fraction", skin_fraction,
             "in (0, 1]");
-    if (wall != PenaltyWall::keyword && wall != "particles")
+    if (wall != PenaltyWall::keyword && wall != BoundaryParticles::keyword)
         throw SimulationError(fmt::format(
-            "SPH: unknown wall method '{}', expected 'particles' or 'penalty'", wall));
+            "SPH: unknown wall method '{}', expected '{}' or '{}'", wall,
+            BoundaryParticles::keyword, PenaltyWall::keyword));
 }
 
 namespace {
@@ -88,7 +89,7 @@ const SphConfig& validated(const SphConfig& c) {
 
 static BoundaryParticles boundary_for(const SphConfig& c, const geometry::TriangleMesh& mesh,
                                double support) {
-    if (c.wall != "particles") return {};
+    if (c.wall != BoundaryParticles::keyword) return {};
     // layers as thick as the kernel support
     return sample_boundary(mesh, c.spacing, support);
 }
@@ -99,7 +100,7 @@ SphStep::SphStep(const SphConfig& config, const geometry::TriangleMesh& mesh)
       eos_{config.density, config.speed_of_sound, config.gamma},
       wall_(PenaltyWall::make(config.spacing, config.density, config.speed_of_sound,
                               config.wall_stiffness_factor, config.wall_damping_ratio)),
-      particles_wall_(config.wall == "particles"),
+      particles_wall_(config.wall == BoundaryParticles::keyword),
       // with boundary particles the penalty is a backstop at a quarter spacing that stops a fast
       // particle from crossing the wall
       walls_(mesh, particles_wall_ ? 0.25 * config.spacing : wall_.radius),
@@ -304,7 +305,7 @@ void SphStep::boundary_pressure(const ParticleSet& set, const FluidState& fluid,
 
     // Adami et al. 2012, eq. 27: p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf) /
     // sum_f W_wf over the fluid neighbours f of w, with g - a_w the body field of the frame at x_w
-    // (sph_walls.md, eq. 5)
+    // (sph.md, eq. W5)
 #pragma omp parallel for schedule(static)
     for (std::size_t w = 0; w < boundary_.size(); ++w) {
         const Vec3& xw = boundary_.x[w];
@@ -324,7 +325,7 @@ void SphStep::boundary_pressure(const ParticleSet& set, const FluidState& fluid,
         // no fluid nearby, or suction: a wall does not pull the fluid
         const double p = sum_w > 0.0 ? std::max(0.0, (sum_p + sum_rho_r) / sum_w) : 0.0;
         boundary_p_[w] = p;
-        boundary_rho_[w] = eos_.density(p);
+        boundary_rho_[w] = p > 0.0 ? eos_.density(p) : eos_.reference_density;
     }
 }
 
@@ -344,7 +345,7 @@ void SphStep::boundary_rates(const ParticleSet& set, const FluidState& fluid, co
 
     // fluid-boundary pairs: the pair terms of pair_rates with the boundary particle at rest in
     // the tank frame (v_w = 0, no-slip for the viscous terms), its pressure from eq. 27 and no
-    // density diffusion; the reaction acts on the tank at x_w (sph_walls.md, eq. 6)
+    // density diffusion; the reaction acts on the tank at x_w (sph.md, eq. W6)
 #pragma omp parallel for schedule(dynamic, 128) reduction(max : max_mu)
     for (std::size_t i = 0; i < n; ++i) {
         const double rho_i = fluid.density[i];
@@ -385,7 +386,7 @@ void SphStep::wall_forces(const ParticleSet& set) {
     const std::size_t n = set.size();
     std::size_t touching = 0;
 
-    // penalty contact with the tank mesh, sph_walls.md eq. 1 (for boundary particles the
+    // penalty contact with the tank mesh, sph.md, eq. W1 (for boundary particles the
     // backstop)
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : touching)
     for (std::size_t i = 0; i < n; ++i) {
@@ -440,7 +441,9 @@ void SphStep::body_forces(const ParticleSet& set, const FrameLoads& loads, doubl
     dt = std::min(dt, config_.courant * h / (eos_.speed_of_sound + max_mu_));
     if (config_.kinematic_viscosity > 0.0)
         dt = std::min(dt, config_.courant * 0.125 * h * h / config_.kinematic_viscosity);
-    dt = std::min(dt, wall_.contact_period(config_.particle_mass()) / 20.0);
+    // the penalty wall resolved by 20 steps per contact period; as the backstop behind boundary
+    // particles (rarely touched) by 10, still well inside the stability limit T / pi
+    dt = std::min(dt, wall_.contact_period(config_.particle_mass()) / (particles_wall_ ? 10.0 : 20.0));
     stable_dt_ = dt;
 }
 

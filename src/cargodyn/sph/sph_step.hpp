@@ -52,10 +52,10 @@ struct SphConfig {
     double artificial_viscosity = 0.02;  ///< Monaghan alpha [-]
     double kinematic_viscosity = 0.0;    ///< laminar nu (Morris 1997), 0 = off [m^2/s]
     double density_diffusion = 0.1;      ///< delta-SPH coefficient delta, 0 = off [-]
-    double courant = 0.2;                ///< C in dt = C min(dt_f, dt_cv, dt_nu) [-]
-    /// Wall method: "particles" (boundary particles, Adami et al. 2012, the default chosen by
-    /// validation, sph_walls.md) or "penalty" (particle-mesh penalty force, as for DEM).
-    std::string wall = "particles";
+    double courant = 0.3;                ///< C in dt = C min(dt_f, dt_cv, dt_nu) [-]; Monaghan 1994
+    /// Wall method: "boundary_particles" (Adami et al. 2012, the default chosen by validation,
+    /// sph.md, "Walls") or "penalty" (particle-mesh penalty force, as for DEM).
+    std::string wall = std::string(BoundaryParticles::keyword);
     double wall_stiffness_factor = 1.0;  ///< k = factor rho0 c0^2 dx [-]
     double wall_damping_ratio = 0.5;     ///< zeta of the wall spring-dashpot [-]
     double skin_fraction = 0.2;          ///< Verlet skin / kernel support [-]
@@ -86,7 +86,8 @@ public:
               const FrameLoads& end, double dt, double damping_rate = 0.0);
 
     /// Step size allowed by the state of the last evaluation: C min(dt_f, dt_cv, dt_nu) and a
-    /// twentieth of the wall contact period [s] (sph.md, eq. 12).
+    /// twentieth of the penalty wall contact period (a tenth for the backstop behind boundary
+    /// particles) [s] (sph.md, eq. 12).
     double stable_time_step() const { return stable_dt_; }
     /// Wall wrench of the midpoint evaluation of the last step: the one whose impulse moved the
     /// fluid, so its dt-weighted sum is exactly the impulse on the walls [N, N m, tank frame,
