@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <map>
+
 namespace cargodyn {
 namespace {
 
@@ -53,6 +55,28 @@ TEST(SettledCargo, WrenchAtRestIsTheWeight) {
     EXPECT_NEAR(w.torque.y(), 0.0, 0.005 * weight * length);
     EXPECT_NEAR(w.torque.z(), 0.0, 0.005 * weight * length);
     EXPECT_LT(cargo.dem().max_overlap(), 0.05 * 0.005) << "overlap below 5 % of the radius";
+}
+
+// Settled means at rest: left alone without the boosted damping for 0.2 s, the particles move
+// less than 1 % of their radius on average (a bed still flowing at the 0.1 m/s that stopping at a
+// kinetic-energy maximum once left would move 20 mm, four radii). A loose grain on the surface may
+// still drop into a hole (measured: largest 1 mm, mean 0.02 mm).
+TEST(SettledCargo, SettledBedStaysStill) {
+    auto cargo = shared_bed();
+    std::map<std::uint64_t, Vec3> before;  // by id: the set is re-sorted by cell as it runs
+    for (std::size_t i = 0; i < cargo.particles().size(); ++i)
+        before[cargo.particles().id[i]] = cargo.particles().x[i];
+    cargo.advance(cargo.time() + 0.2, test::at_rest);
+    double moved = 0.0, mean = 0.0;
+    const std::size_t n = cargo.particles().size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const double d = (cargo.particles().x[i] - before.at(cargo.particles().id[i])).norm();
+        moved = std::max(moved, d);
+        mean += d / static_cast<double>(n);
+    }
+    std::printf("settled bed over 0.2 s: mean displacement %.3g m, largest %.3g m, KE %.3g J\n", mean, moved,
+                particles::kinetic_energy(cargo.particles()));
+    EXPECT_LT(mean, 0.01 * 0.005);
 }
 
 TEST(SettledCargo, ConstantDecelerationGivesMassTimesDeceleration) {
