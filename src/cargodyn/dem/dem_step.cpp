@@ -153,6 +153,7 @@ void DemStep::rebuild_list(const ParticleSet& set, std::span<const Vec3> x,
     const std::size_t slots = grid_.pair_count();
     spring_.assign(slots, Vec3::Zero());
     pair_.assign(slots, PairResult{});
+    touching_.assign(slots, 0);
     pair_roll_.assign(has_rolling_ ? slots : 0, Vec3::Zero());
 
     // a particle farther than radius + skin from every wall cannot touch one before the next
@@ -163,6 +164,7 @@ void DemStep::rebuild_list(const ParticleSet& set, std::span<const Vec3> x,
         geometry::WallContact c[8];
         near_wall_[i] = walls_.find_contacts(x[i], set.radius[i] + grid_.skin(), c, 8) > 0;
     }
+    build_wall_candidates(set, x);
 
     std::vector<std::uint32_t> index_of_id(set.size());
     for (std::uint32_t i = 0; i < set.size(); ++i) index_of_id[set.id[i]] = i;
@@ -176,6 +178,36 @@ void DemStep::rebuild_list(const ParticleSet& set, std::span<const Vec3> x,
         const auto first = partner.begin() + offsets[i], last = partner.begin() + offsets[i + 1];
         const auto it = std::lower_bound(first, last, j);
         if (it != last && *it == j) spring_[it - partner.begin()] = spring;
+    }
+}
+
+void DemStep::build_wall_candidates(const ParticleSet& set, std::span<const Vec3> x) {
+    near_wall_list_.clear();
+    for (std::uint32_t i = 0; i < set.size(); ++i)
+        if (near_wall_[i]) near_wall_list_.push_back(i);
+    clear_far_wall_history_ = true;
+    wall_force_.assign(set.size(), Vec3::Zero());
+    wall_moment_.assign(set.size(), Vec3::Zero());
+
+    // the triangles within radius + skin now hold every triangle within radius of the centre
+    // until the next rebuild (it moves less than skin / 2): MeshContactGrid::near_triangles.
+    // Counted first, then filled, so the list is the same for any thread count.
+    const std::size_t m = near_wall_list_.size();
+    wall_candidate_start_.assign(m + 1, 0);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t i = near_wall_list_[k];
+        wall_candidate_start_[k + 1] = static_cast<std::uint32_t>(
+            walls_.near_triangles(x[i], set.radius[i] + grid_.skin(), nullptr, 0));
+    }
+    for (std::size_t k = 0; k < m; ++k) wall_candidate_start_[k + 1] += wall_candidate_start_[k];
+    wall_candidates_.resize(wall_candidate_start_[m]);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t i = near_wall_list_[k];
+        const std::uint32_t first = wall_candidate_start_[k];
+        walls_.near_triangles(x[i], set.radius[i] + grid_.skin(), wall_candidates_.data() + first,
+                              static_cast<int>(wall_candidate_start_[k + 1] - first));
     }
 }
 
@@ -205,7 +237,7 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
     const auto offsets = grid_.offsets();
     const auto partner = grid_.partner();
     const auto reverse_offsets = grid_.reverse_offsets();
-    const auto reverse_slots = grid_.reverse_slots();
+    const auto reverse_position = grid_.reverse_position();
     const Vec3* x = set.x.data();
     const Vec3* v = set.v.data();
     const Vec3* w = set.omega.data();
@@ -214,22 +246,26 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
     const double* inertia = set.inertia.data();
     const std::uint16_t* material = set.material.data();
     PairResult* pair = pair_.data();
+    std::uint8_t* touching = touching_.data();
     Vec3* spring = spring_.data();
     Vec3* roll = pair_roll_.data();
     std::size_t contacts = 0;
     overlap_.resize(n);
 
-    // one evaluation of the law per pair slot
+    // one evaluation of the law per pair slot: the owner sums its share at once, the partner's
+    // share is stored in transpose order (reverse_position) for the gather below
 #pragma omp parallel for schedule(dynamic, 128) reduction(+ : contacts)
     for (std::size_t i = 0; i < n; ++i) {
         double largest = 0.0;
+        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
         for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s) {
             const std::uint32_t j = partner[s];
+            const std::uint32_t k = reverse_position[s];
             const Vec3 d = x[i] - x[j];
             const double range = radius[i] + radius[j];
             const double dist2 = d.squaredNorm();
             if (dist2 >= range * range) {
-                pair[s] = PairResult{};
+                touching[k] = 0;
                 if (spring[s] != Vec3::Zero()) spring[s].setZero();
                 continue;
             }
@@ -249,33 +285,36 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
             const auto normal_law = Law::evaluate(p, overlap, r_eff, m_eff, vn);
             const Vec3 ft = tangential_force(spring[s], normal, vt, normal_law.kt, normal_law.ct,
                                              p.mu, normal_law.normal_force, dt);
-            pair[s] = {normal_law.normal_force * normal + ft, -normal.cross(ft)};
+            const PairResult result{normal_law.normal_force * normal + ft, -normal.cross(ft)};
+            f += result.force;
+            t += radius[i] * result.arm_torque;
+            pair[k] = result;
+            touching[k] = 1;
             if constexpr (rolling) {
                 const double i_eff = inertia[i] * inertia[j] / (inertia[i] + inertia[j]);
-                roll[s] = dt > 0.0 ? rolling_torque(w[i] - w[j], p.mu_roll, r_eff,
-                                                    normal_law.normal_force, i_eff, dt)
-                                   : Vec3::Zero();
+                const Vec3 torque = dt > 0.0 ? rolling_torque(w[i] - w[j], p.mu_roll, r_eff,
+                                                              normal_law.normal_force, i_eff, dt)
+                                             : Vec3::Zero();
+                t += torque;
+                roll[k] = torque;
             }
         }
         overlap_[i] = largest;
+        set.force[i] = f;
+        set.torque[i] = t;
     }
     contacts_ = contacts;
 
-    // gather: owned slots with +F, slots where i is the partner with -F; the torque of the
-    // tangential force is -(n x F_t) times the particle's own radius on both sides
+    // gather the partner's share, -F, in a fixed order; the torque of the tangential force is
+    // -(n x F_t) times the particle's own radius on both sides
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-        for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s) {
-            f += pair[s].force;
-            t += radius[i] * pair[s].arm_torque;
-            if constexpr (rolling) t += roll[s];
-        }
+        Vec3 f = set.force[i], t = set.torque[i];
         for (std::uint32_t k = reverse_offsets[i]; k < reverse_offsets[i + 1]; ++k) {
-            const std::uint32_t s = reverse_slots[k];
-            f -= pair[s].force;
-            t += radius[i] * pair[s].arm_torque;
-            if constexpr (rolling) t -= roll[s];
+            if (!touching[k]) continue;
+            f -= pair[k].force;
+            t += radius[i] * pair[k].arm_torque;
+            if constexpr (rolling) t -= roll[k];
         }
         set.force[i] = f;
         set.torque[i] = t;
@@ -285,43 +324,49 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
 template <class Law, class Table>
 void DemStep::add_wall_forces(ParticleSet& set, const Table& table, double dt) {
     const std::size_t n = set.size();
-    wall_force_.resize(n);
-    wall_moment_.resize(n);
     overlap_.resize(n);
     const std::size_t wall = table.wall();
+    const std::size_t m = near_wall_list_.size();
 
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!near_wall_[i]) {
-            set.wall_history[i].count = 0;
-            wall_force_[i].setZero();
-            wall_moment_[i].setZero();
-            continue;
-        }
+    // only particles near a wall at the last rebuild can touch one (build_wall_candidates); the
+    // others have zero wall force and, from the first wall stage after the rebuild, no history
+    if (clear_far_wall_history_) {
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            if (!near_wall_[i]) set.wall_history[i].count = 0;
+        clear_far_wall_history_ = false;
+    }
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t i = near_wall_list_[k];
         constexpr int max_contacts = 8;
         geometry::WallContact contacts[max_contacts];
-        const int found = walls_.find_contacts(set.x[i], set.radius[i], contacts, max_contacts);
+        const std::span<const std::uint32_t> candidates(
+            wall_candidates_.data() + wall_candidate_start_[k],
+            wall_candidate_start_[k + 1] - wall_candidate_start_[k]);
+        const int found =
+            walls_.find_contacts(set.x[i], set.radius[i], candidates, contacts, max_contacts);
         particles::WallHistory& old = set.wall_history[i];
         particles::WallHistory next;
         Vec3 on_wall = Vec3::Zero(), moment = Vec3::Zero();
         const auto& p = table(set.material[i], wall);
 
         for (int c = 0; c < found; ++c) {
-            const geometry::WallContact& k = contacts[c];
-            if (k.overlap <= 0.0) continue;
-            overlap_[i] = std::max(overlap_[i], k.overlap);
+            const geometry::WallContact& contact = contacts[c];
+            if (contact.overlap <= 0.0) continue;
+            overlap_[i] = std::max(overlap_[i], contact.overlap);
 
             // spring carried by the same feature last step, else a new contact
             Vec3 spring = Vec3::Zero();
             for (int h = 0; h < old.count; ++h)
-                if (old.feature[h] == k.feature) spring = old.spring[h];
+                if (old.feature[h] == contact.feature) spring = old.spring[h];
 
-            const Vec3& normal = k.normal;  // from the wall towards the centre
+            const Vec3& normal = contact.normal;  // from the wall towards the centre
             const Vec3 v_rel = set.v[i] - set.radius[i] * set.omega[i].cross(normal);
             const double vn = v_rel.dot(normal);
             const Vec3 vt = v_rel - vn * normal;
             const auto normal_law =
-                Law::evaluate(p, k.overlap, set.radius[i], set.mass[i], vn);
+                Law::evaluate(p, contact.overlap, set.radius[i], set.mass[i], vn);
             const Vec3 ft = tangential_force(spring, normal, vt, normal_law.kt, normal_law.ct,
                                              p.mu, normal_law.normal_force, dt);
             const Vec3 f = normal_law.normal_force * normal + ft;
@@ -331,9 +376,9 @@ void DemStep::add_wall_forces(ParticleSet& set, const Table& table, double dt) {
                 set.torque[i] += rolling_torque(set.omega[i], p.mu_roll, set.radius[i],
                                                 normal_law.normal_force, set.inertia[i], dt);
             on_wall -= f;
-            moment += k.point.cross(-f);
+            moment += contact.point.cross(-f);
             if (next.count < particles::WallHistory::capacity) {
-                next.feature[next.count] = k.feature;
+                next.feature[next.count] = contact.feature;
                 next.spring[next.count] = spring;
                 ++next.count;
             }
@@ -343,15 +388,16 @@ void DemStep::add_wall_forces(ParticleSet& set, const Table& table, double dt) {
         wall_moment_[i] = moment;
     }
 
-    // fixed-order sums: same bits for any thread count
+    // fixed-order sums: same bits for any thread count (the particles far from walls add zero)
     Wrench w;
-    double largest = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (const std::uint32_t i : near_wall_list_) {
         w.force += wall_force_[i];
         w.torque += wall_moment_[i];
-        largest = std::max(largest, overlap_[i]);
     }
     wall_wrench_ = w;
+    double largest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest)
+    for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, overlap_[i]);
     max_overlap_ = largest;
 }
 

@@ -2,11 +2,13 @@
 // gamma = 1/2), contact forces between particles and with the tank mesh, gravity and the inertial
 // forces of the moving frame (architecture.md, "Tank frame formulation").
 //
-// Design note: pair forces are computed once per pair into a slot buffer of the half neighbour
-// list and then gathered per particle over the list and its transpose. This costs one extra pass
-// but has no races and a fixed summation order, so a run is bit-for-bit reproducible at a given
-// thread count and equal within round-off across thread counts. The wall wrench is summed from
-// per-particle contributions in index order for the same reason.
+// Design note: pair forces are computed once per pair of the half neighbour list; the owner adds
+// its share at once and the partner's share goes to a slot buffer stored in transpose order, which
+// a second pass gathers per particle in sequence. This costs one extra pass but has no races and
+// a fixed summation order, so a run is bit-for-bit reproducible at a given thread count and (as
+// measured) across thread counts. The wall wrench is summed from per-particle contributions in
+// index order for the same reason. Wall queries use a per-particle list of the triangles within
+// radius + skin, made at each neighbour-list rebuild (the wall's Verlet list).
 #pragma once
 
 #include "cargodyn/core/rigid_motion.hpp"
@@ -97,6 +99,7 @@ private:
                       const std::vector<PairHistoryEntry>& history);
     template <class Law, bool rolling, class Table>
     void add_pair_forces(particles::ParticleSet& set, const Table& table, double dt);
+    void build_wall_candidates(const particles::ParticleSet& set, std::span<const Vec3> x);
     template <class Law, class Table>
     void add_wall_forces(particles::ParticleSet& set, const Table& table, double dt);
     void add_body_forces(particles::ParticleSet& set, const FrameLoads& loads, double damping_rate);
@@ -109,14 +112,17 @@ private:
     particles::NeighborGrid grid_;
     std::vector<Vec3> x_at_build_;
 
-    // per pair slot of the half list
+    // per pair slot of the half list, indexed by slot
     std::vector<Vec3> spring_;       ///< tangential spring, owner's side [m]
-    /// What the law gave for one slot, read back by the gather.
+    /// What the law gave for one slot, read back by the partner's gather.
     struct PairResult {
         Vec3 force = Vec3::Zero();       ///< on the owner [N]
         Vec3 arm_torque = Vec3::Zero();  ///< -(n x F_t) [N]: torque on either particle / radius
     };
+    // per pair slot, indexed in transpose order (NeighborGrid::reverse_position), so that the
+    // partner's gather reads them in sequence; valid where touching_ is set
     std::vector<PairResult> pair_;
+    std::vector<std::uint8_t> touching_;  ///< the pair overlapped at the last force evaluation
     std::vector<Vec3> pair_roll_;    ///< rolling torque on the owner [N m]; only with rolling
 
     // per particle
@@ -124,6 +130,12 @@ private:
     std::vector<Vec3> wall_moment_;  ///< its moment about the tank-frame origin [N m]
     std::vector<double> overlap_;    ///< largest overlap of the particle [m]
     std::vector<std::uint8_t> near_wall_;  ///< within radius + skin of a wall at the last rebuild
+
+    // per particle near a wall, from the last rebuild (a Verlet list of wall triangles)
+    std::vector<std::uint32_t> near_wall_list_;   ///< the particles with near_wall_, ascending
+    std::vector<std::uint32_t> wall_candidate_start_;  ///< CSR over near_wall_list_
+    std::vector<std::uint32_t> wall_candidates_;  ///< triangles within radius + skin at rebuild
+    bool clear_far_wall_history_ = false;  ///< the next wall stage empties the far histories
 
     Wrench wall_wrench_;
     double max_overlap_ = 0.0;

@@ -308,17 +308,48 @@ int MeshContactGrid::find_contacts(const Vec3& centre, double radius, WallContac
     if (max_out <= 0 || !(radius > 0.0) || !centre.allFinite()) return 0;
     const std::int64_t slot = find_cell(centre);
     if (slot < 0) return 0;
+    const std::uint32_t* items = cell_items_.data() + slot_start_[slot];
+    return contacts_among(centre, radius, items, items + slot_count_[slot], out, max_out);
+}
 
+int MeshContactGrid::find_contacts(const Vec3& centre, double radius,
+                                   std::span<const std::uint32_t> triangles, WallContact* out,
+                                   int max_out) const {
+    if (max_out <= 0 || !(radius > 0.0) || !centre.allFinite() || triangles.empty()) return 0;
+    return contacts_among(centre, radius, triangles.data(), triangles.data() + triangles.size(),
+                          out, max_out);
+}
+
+int MeshContactGrid::near_triangles(const Vec3& centre, double reach, std::uint32_t* out,
+                                    int max_out) const {
+    if (!(reach > 0.0) || !centre.allFinite()) return 0;
+    const std::int64_t slot = find_cell(centre);
+    if (slot < 0) return 0;
+
+    // the cell lists every triangle within max_sphere_radius of any point in it, by index
+    int found = 0;
+    const std::uint32_t begin = slot_start_[slot];
+    for (std::uint32_t item = begin; item < begin + slot_count_[slot]; ++item) {
+        const Triangle& T = triangles_[cell_items_[item]];
+        const Vec3 q = closest_point_on_triangle(centre, T.a, T.b, T.c).point;
+        if ((centre - q).squaredNorm() >= reach * reach) continue;
+        if (found < max_out) out[found] = cell_items_[item];
+        ++found;
+    }
+    return found;
+}
+
+int MeshContactGrid::contacts_among(const Vec3& centre, double radius, const std::uint32_t* first,
+                                    const std::uint32_t* last, WallContact* out,
+                                    int max_out) const {
     const std::uint32_t face_count = static_cast<std::uint32_t>(triangles_.size());
     const std::uint32_t edge_count = static_cast<std::uint32_t>(edge_pseudo_normal_.size());
     const double radius2 = radius * radius;
     Candidate kept[max_candidates];
     int n = 0;
 
-    const std::uint32_t begin = slot_start_[slot];
-    const std::uint32_t end = begin + slot_count_[slot];
-    for (std::uint32_t item = begin; item < end; ++item) {
-        const std::uint32_t t = cell_items_[item];
+    for (const std::uint32_t* item = first; item != last; ++item) {
+        const std::uint32_t t = *item;
         const Triangle& T = triangles_[t];
 
         // plane distance rejects most triangles before the closest-point computation

@@ -8,6 +8,7 @@
 #include "cargodyn/geometry/wall_contact.hpp"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace cargodyn::geometry {
@@ -44,6 +45,17 @@ class MeshContactGrid {
     /// count written to out (<= max_out). A non-finite centre gives no contact.
     int find_contacts(const Vec3& centre, double radius, WallContact* out, int max_out) const;
 
+    /// Every triangle closer than `reach` [m] (<= max_sphere_radius) to `centre` [m, mesh frame],
+    /// in increasing index: a per-sphere candidate list, like a Verlet list, for find_contacts
+    /// below. Writes up to max_out indices and returns how many there are (possibly more).
+    int near_triangles(const Vec3& centre, double reach, std::uint32_t* out, int max_out) const;
+    /// find_contacts restricted to `triangles`, from near_triangles(c, reach): the same contacts,
+    /// bit for bit, as find_contacts(centre, radius, out, max_out) while
+    /// |centre - c| + radius <= reach (a triangle the sphere touches is then in the list, and the
+    /// others are rejected by the query anyway). Skips the hash lookup and the far triangles.
+    int find_contacts(const Vec3& centre, double radius, std::span<const std::uint32_t> triangles,
+                      WallContact* out, int max_out) const;
+
     /// Kind of the feature with this id (ids: faces 0..T-1, then edges, then vertices).
     FeatureKind feature_kind(std::uint32_t feature) const;
     /// Number of feature ids (triangles + edges + vertices).
@@ -68,6 +80,8 @@ class MeshContactGrid {
     void build_grid(const TriangleMesh& mesh);
     bool is_local_minimum(const Candidate& c, const Vec3& centre) const;
     void snap_to_face(Candidate& c, const Vec3& centre) const;
+    int contacts_among(const Vec3& centre, double radius, const std::uint32_t* first,
+                       const std::uint32_t* last, WallContact* out, int max_out) const;
     std::int64_t find_cell(const Vec3& p) const;
 
     double max_radius_;

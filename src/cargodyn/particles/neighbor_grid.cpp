@@ -117,9 +117,13 @@ void NeighborGrid::build(std::span<const Vec3> x, std::span<const double> radius
     for (std::uint32_t j : partner_) ++reverse_offsets_[j + 1];
     for (std::size_t i = 0; i < n; ++i) reverse_offsets_[i + 1] += reverse_offsets_[i];
     reverse_slots_.resize(partner_.size());
+    reverse_position_.resize(partner_.size());
     std::vector<std::uint32_t> fill(reverse_offsets_.begin(), reverse_offsets_.end() - 1);
-    for (std::uint32_t slot = 0; slot < partner_.size(); ++slot)
-        reverse_slots_[fill[partner_[slot]]++] = slot;
+    for (std::uint32_t slot = 0; slot < partner_.size(); ++slot) {
+        const std::uint32_t k = fill[partner_[slot]]++;
+        reverse_slots_[k] = slot;
+        reverse_position_[slot] = k;
+    }
 
     x_at_build_.assign(x.begin(), x.end());
     ++builds_;

@@ -5,7 +5,9 @@
 // Design note: a full list (each pair twice) needs no transpose but evaluates every contact law
 // twice; a half list with atomic or per-thread scatter is racy or thread-count dependent. Pair
 // forces into a per-slot buffer followed by a gather over the list and its transpose costs one
-// extra pass over memory and keeps the sum order fixed. Measured in docs/benchmarks.md.
+// extra pass over memory and keeps the sum order fixed. reverse_position() lets the pair loop
+// store each result in transpose order, so that pass reads memory in sequence.
+// Measured in docs/benchmarks.md.
 #pragma once
 
 #include "cargodyn/core/types.hpp"
@@ -36,6 +38,9 @@ public:
     /// reverse_slots().
     std::span<const std::uint32_t> reverse_offsets() const { return reverse_offsets_; }
     std::span<const std::uint32_t> reverse_slots() const { return reverse_slots_; }
+    /// Inverse of reverse_slots(): reverse_slots()[reverse_position()[slot]] == slot. A pair loop
+    /// over the owners can write each result where the partner's gather reads it in sequence.
+    std::span<const std::uint32_t> reverse_position() const { return reverse_position_; }
     /// Owner of each slot.
     std::span<const std::uint32_t> owner() const { return owner_; }
 
@@ -56,7 +61,7 @@ private:
     std::vector<std::uint32_t> cell_start_;      // CSR over cells, size cells + 1
     std::vector<std::uint32_t> cell_particles_;  // particle indices ordered by cell
     std::vector<std::uint32_t> offsets_, partner_, owner_;
-    std::vector<std::uint32_t> reverse_offsets_, reverse_slots_;
+    std::vector<std::uint32_t> reverse_offsets_, reverse_slots_, reverse_position_;
     std::vector<Vec3> x_at_build_;
     std::size_t builds_ = 0;
 };

@@ -434,6 +434,38 @@ TEST(MeshContactGrid, GivesTheSameContactsFromManyThreads) {
     EXPECT_GT(total, 500);
 }
 
+TEST(MeshContactGrid, CandidateListGivesTheSameContactsWhileTheSphereStaysWithinTheSkin) {
+    // the wall's Verlet list: triangles within radius + skin of a centre hold every contact of
+    // the sphere while it moves less than skin / 2, bit for bit as the full query gives them
+    const TriangleMesh mesh = make_cylinder_tank(0.5, 2.0, 3, 0.02, 24);
+    constexpr double radius = 0.03, skin = 0.01;
+    const MeshContactGrid grid(mesh, radius + skin);
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int compared = 0;
+    for (int n = 0; n < 20000; ++n) {
+        const Vec3 built(u(rng), 0.52 * u(rng), 0.52 * u(rng));
+        std::uint32_t list[64];
+        const int count = grid.near_triangles(built, radius + skin, list, 64);
+        ASSERT_LE(count, 64);
+        Vec3 step(u(rng), u(rng), u(rng));
+        if (step.norm() > 1.0) step.normalize();
+        const Vec3 centre = built + 0.5 * skin * step;
+        WallContact full[8], listed[8];
+        const int a = grid.find_contacts(centre, radius, full, 8);
+        const int b = grid.find_contacts(centre, radius, {list, list + count}, listed, 8);
+        ASSERT_EQ(a, b) << "centre " << centre.transpose();
+        for (int k = 0; k < a; ++k) {
+            EXPECT_EQ(full[k].feature, listed[k].feature);
+            EXPECT_EQ(full[k].overlap, listed[k].overlap);
+            EXPECT_EQ(full[k].normal, listed[k].normal);
+            EXPECT_EQ(full[k].point, listed[k].point);
+        }
+        compared += a;
+    }
+    EXPECT_GT(compared, 1000) << "enough spheres touched a wall";
+}
+
 TEST(MeshContactGrid, RejectsBadInput) {
     const TriangleMesh mesh = make_box_tank(1.0, 1.0, 1.0, 1, 0.0);
     EXPECT_THROW(MeshContactGrid(mesh, 0.0), GeometryError);

@@ -68,6 +68,8 @@ TEST(NeighborGrid, TransposeListsEverySlotOnceUnderItsPartner) {
             ++seen[s];
         }
     EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int k) { return k == 1; }));
+    for (std::uint32_t s = 0; s < g.pair_count(); ++s)
+        EXPECT_EQ(g.reverse_slots()[g.reverse_position()[s]], s);
 }
 
 TEST(NeighborGrid, RebuildIsNeededOnlyAfterHalfTheSkin) {
