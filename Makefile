@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test bench validate clean
+.PHONY: all deps configure build demo test bench validate paper clean
 
 all: build
 
@@ -34,6 +34,10 @@ bench: build
 
 validate: build
 	@cd $(BUILD) && ctest --output-on-failure -L validate_long
+
+# The paper's manoeuvres, granular and rigid, with their comparisons (docs/results.md).
+paper: build
+	@bash scripts/run-paper-scenarios $(BUILD)
 
 clean:
 	@rm -rf $(BUILD)

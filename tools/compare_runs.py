@@ -69,7 +69,9 @@ def row_of(run_dir, summary):
         "peak LTR front [-]": ltr.get("front"),
         "peak LTR rear [-]": ltr.get("rear"),
     }
-    return [fmt(values[name]) if key is None else fmt(summary.get(key)) for name, key in COLUMNS]
+    if summary.get("manoeuvre") == "braking":
+        values["gates passed"] = None  # no gates on a braking run
+    return [fmt(values[name]) if name in values else fmt(summary.get(key)) for name, key in COLUMNS]
 
 
 def main(argv):
