@@ -27,7 +27,9 @@ COLUMNS = [
     ("brake front/rear [N m]", None),
     ("stopping distance [m]", "stopping_distance_m"),
     ("mean deceleration [m/s^2]", "mean_deceleration_m_s2"),
+    ("first front lock [s]", None),
     ("first rear lock [s]", None),
+    ("min rear Fz/Fz,static [-]", None),
     ("peak roll [deg]", "peak_roll_angle_deg"),
     ("peak LTR front [-]", None),
     ("peak LTR rear [-]", None),
@@ -57,14 +59,17 @@ def fmt(v):
     return str(v)
 
 
-def row_of(run_dir, summary):
+def row_of(run_dir, columns, summary):
     locks = summary.get("first_wheel_lock_time_s", {})
     rear = [t for k, t in locks.items() if k.startswith("rear") and t is not None]
+    front = [t for k, t in locks.items() if k.startswith("front") and t is not None]
     ltr = summary.get("peak_load_transfer_ratio", {})
     values = {
         "run": summary.get("name") or os.path.basename(os.path.normpath(run_dir)),
         "cargo": cargo_of(run_dir),
         "brake front/rear [N m]": "%g/%g" % (summary.get("brake_torque_front_Nm", 0), summary.get("brake_torque_rear_Nm", 0)),
+        "first front lock [s]": min(front) if front else None,
+        "min rear Fz/Fz,static [-]": min(min(columns["rear_left_fz_norm"]), min(columns["rear_right_fz_norm"])),
         "first rear lock [s]": min(rear) if rear else None,
         "peak LTR front [-]": ltr.get("front"),
         "peak LTR rear [-]": ltr.get("rear"),
@@ -81,7 +86,7 @@ def main(argv):
     out, run_dirs = argv[1], argv[2:]
     os.makedirs(out, exist_ok=True)
     runs = [plot_vehicle.read_run(d) for d in run_dirs]
-    rows = [row_of(d, r[1]) for d, r in zip(run_dirs, runs)]
+    rows = [row_of(d, r[0], r[1]) for d, r in zip(run_dirs, runs)]
     labels = ["%s, %s" % (row[0], row[1]) for row in rows]
     for kind, draw in (("braking", plot_vehicle.braking_figure), ("lane_change", plot_vehicle.lane_change_figure)):
         chosen = [i for i, r in enumerate(runs) if (r[1]["manoeuvre"] == "braking") == (kind == "braking")]

@@ -88,7 +88,10 @@ int run(const std::filesystem::path& file, const std::filesystem::path& out,
     if (s.has_vehicle) {  // the truck with a particle cargo, or with its rigid twin
         CoupledReport coupled;
         in_run_directory(out, [&](io::RunDirectory& dir) { coupled = run_coupled(s, dir, options.quiet); });
-        if (!options.quiet)
+        if (!options.quiet && coupled.intervals == 0)
+            fmt::print("the truck with the cargo's rigid twin in {:.1f} s; results in {}\n", coupled.wall_seconds,
+                       out.string());
+        else if (!options.quiet)
             fmt::print("{} exchange intervals in {:.1f} s (cargo {:.1f} s, coupling {:.2f} s); results in {}\n",
                        coupled.intervals, coupled.wall_seconds, coupled.cargo_seconds,
                        coupled.coupling_seconds, out.string());
