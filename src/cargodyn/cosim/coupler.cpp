@@ -69,6 +69,17 @@ void Coupler::before_vehicle_step(vehicle::Truck& truck) {
     coupling_seconds_ += seconds_since(start) - in_cargo;
 }
 
+CouplerState Coupler::save_state() const {
+    return {started_, interval_start_, start_motion_, cargo_.save_state()};
+}
+
+void Coupler::restore_state(const CouplerState& state) {
+    cargo_.restore_state(state.cargo);
+    started_ = state.started;
+    interval_start_ = state.interval_start;
+    start_motion_ = state.start_motion;
+}
+
 vehicle::BodyMass equivalent_rigid_body(const CargoProperties& cargo, const Vec3& reference_point) {
     vehicle::BodyMass b;
     b.mass = cargo.mass;

@@ -37,6 +37,16 @@ struct ExchangeRecord {
     TankMotion motion;        ///< tank motion at the exchange point
 };
 
+/// What the Coupler carries from one interval to the next, with the cargo's own state, for
+/// checkpoints of a coupled run. The wrench held over the current interval lives in the truck
+/// (vehicle::TruckState::cargo_wrench).
+struct CouplerState {
+    bool started = false;
+    double interval_start = 0.0;       ///< [s]
+    TankMotion start_motion;           ///< tank motion at interval_start
+    std::vector<std::uint8_t> cargo;   ///< CargoModel::save_state()
+};
+
 class Coupler {
 public:
     /// `rigid` is the equivalent rigid cargo the vehicle model carries; without the split, its
@@ -45,6 +55,11 @@ public:
 
     /// Call before every vehicle step (vehicle::StepHook); exchanges at the interval ends.
     void before_vehicle_step(vehicle::Truck& truck);
+
+    /// Saved between vehicle steps; restore_state() also restores the cargo model. The records
+    /// are output, not state: restoring leaves them as they are.
+    CouplerState save_state() const;
+    void restore_state(const CouplerState& state);
 
     const std::vector<ExchangeRecord>& records() const { return records_; }
     double cargo_seconds() const { return cargo_seconds_; }      ///< wall time in the cargo

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -160,6 +161,55 @@ void Truck::step() {
     kinematics_stale_ = true;
     advance_tyres();
     check_finite();
+}
+
+TruckState Truck::save_state() const {
+    const mjModel* m = model_;
+    const mjData* d = data_;
+    TruckState s;
+    s.time = d->time;
+    s.qpos.assign(d->qpos, d->qpos + m->nq);
+    s.qvel.assign(d->qvel, d->qvel + m->nv);
+    s.act.assign(d->act, d->act + m->na);
+    s.qacc_warmstart.assign(d->qacc_warmstart, d->qacc_warmstart + m->nv);
+    for (int i = 0; i < wheel_count; ++i) s.tyres[i] = tyres_[i]->clone();
+    s.wheels = wheels_;
+    s.controls = controls_;
+    s.cargo_wrench = cargo_wrench_;
+    s.energy = energy_;
+    s.tank_velocity_before = tank_velocity_before_;
+    s.tank_angular_velocity_before = tank_angular_velocity_before_;
+    s.front_axle_at_step_start = front_axle_at_step_start_;
+    return s;
+}
+
+void Truck::restore_state(const TruckState& s) {
+    const mjModel* m = model_;
+    mjData* d = data_;
+    if (s.qpos.size() != static_cast<std::size_t>(m->nq) ||
+        s.qvel.size() != static_cast<std::size_t>(m->nv) ||
+        s.act.size() != static_cast<std::size_t>(m->na) ||
+        s.qacc_warmstart.size() != static_cast<std::size_t>(m->nv))
+        throw Error(fmt::format("truck state: sizes qpos {}, qvel {}, act {} do not match the "
+                                "model's nq {}, nv {}, na {}",
+                                s.qpos.size(), s.qvel.size(), s.act.size(), m->nq, m->nv, m->na));
+    for (int i = 0; i < wheel_count; ++i)
+        if (!s.tyres[i]) throw Error(fmt::format("truck state: no tyre state for wheel {}", i));
+    d->time = s.time;
+    std::copy(s.qpos.begin(), s.qpos.end(), d->qpos);
+    std::copy(s.qvel.begin(), s.qvel.end(), d->qvel);
+    std::copy(s.act.begin(), s.act.end(), d->act);
+    std::copy(s.qacc_warmstart.begin(), s.qacc_warmstart.end(), d->qacc_warmstart);
+    for (int i = 0; i < wheel_count; ++i) tyres_[i] = s.tyres[i]->clone();
+    wheels_ = s.wheels;
+    controls_ = s.controls;
+    cargo_wrench_ = s.cargo_wrench;
+    energy_ = s.energy;
+    tank_velocity_before_ = s.tank_velocity_before;
+    tank_angular_velocity_before_ = s.tank_angular_velocity_before;
+    front_axle_at_step_start_ = s.front_axle_at_step_start;
+    // poses follow from qpos and qvel at the next query or step, as after a step
+    kinematics_stale_ = true;
 }
 
 void Truck::compute_wheel_forces() {

@@ -6,6 +6,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cargodyn/core/rigid_motion.hpp"
 #include "cargodyn/vehicle/tyre_model.hpp"
@@ -51,6 +52,24 @@ struct TruckEnergy {
     double total() const { return kinetic + potential + tyre_spring; }
 };
 
+/// Everything of a Truck that evolves, for checkpoints of a run (coupled runs included): the
+/// MuJoCo integration state, the tyres' transient states, the controls and the cargo wrench held
+/// over the next steps, and what the last step left for tank_motion(), the driver and the
+/// outputs. Restores into a Truck built from the same parameters and model.
+struct TruckState {
+    double time = 0.0;                   ///< [s]
+    std::vector<double> qpos, qvel, act;  ///< MuJoCo generalised positions, velocities, actuators
+    std::vector<double> qacc_warmstart;  ///< MuJoCo solver warm start
+    std::array<std::shared_ptr<const TyreModel>, wheel_count> tyres;  ///< copies (clone())
+    std::array<WheelState, wheel_count> wheels{};
+    TruckControls controls;
+    Wrench cargo_wrench;                 ///< [world, about the tank reference point]
+    TruckEnergy energy;
+    Vec3 tank_velocity_before = Vec3::Zero();          ///< at the start of the last step
+    Vec3 tank_angular_velocity_before = Vec3::Zero();  ///< at the start of the last step
+    Vec3 front_axle_at_step_start = Vec3::Zero();
+};
+
 class Truck {
 public:
     /// Build the MJCF text from the parameters (make_truck_mjcf) and load it.
@@ -73,6 +92,12 @@ public:
 
     /// Advance one MuJoCo step of timestep() seconds.
     void step();
+
+    /// The state after the last step; restore_state() of it continues bit for bit as this truck
+    /// would (given the same controls and cargo wrench from then on).
+    TruckState save_state() const;
+    /// Throws Error when the state's sizes are not this model's.
+    void restore_state(const TruckState& state);
 
     /// Motion of the tank frame now (pose and velocity at time(); acceleration and angular
     /// acceleration as the mean over the last step).
