@@ -1,0 +1,120 @@
+// Convergence of the coupled run with the exchange interval H = 1, 0.5, 0.25 ms. The truck steps at
+// 0.25 ms and the cargo at 0.125 ms in every run, so the runs differ only in the exchange.
+// Reference: the scheme (docs/cosim.md) holds the mean wrench of an interval over the next one, a
+// delay of about 1.5 H of what is exchanged explicitly: first order, so the difference between the
+// runs at H and H/2 must halve from H = 1 ms to H = 0.5 ms; the observed order is
+// p = log2(d(1, 0.5) / d(0.5, 0.25)), d the largest difference over the samples.
+// Two cargos:
+// - a 2 t sphere held by its walls with the whole wrench exchanged: a smooth cargo, the scheme's
+//   order alone (measured p = 1.00 for pitch, speed and front axle load). Tolerance 0.1.
+// - the small granular cargo (65 spheres, 5.4 t) with the rigid split, braking at load case 3 for
+//   1 s. Before the surge (to 0.2 s, 0.1 s into the brake ramp) measured p = 1.07, 1.02, 1.00 for
+//   pitch, speed and front load. Over the whole second the differences carry a second part that is not
+//   smooth in H: the collisions and stick-slip of the surging particles happen a little earlier or
+//   later (the granular motion amplifies small changes), so pitch and front load, dominated by the
+//   systematic part, give p = 1.24 and 0.99, while the speed, which integrates the non-smooth
+//   part, gives p = 0.11 (its differences stay below 1.3e-3 of the entry speed). Tolerance 0.4 on
+//   p, and 2.5e-3 of the entry speed for the speed difference over the whole run.
+
+#include "validation/cosim/cosim_scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace cargodyn {
+namespace {
+
+struct Differences {
+    double pitch = 0.0, speed = 0.0, front_load = 0.0;
+};
+
+/// Largest differences of samples at times up to `until` [s].
+Differences differences(const test::CoupledRun& a, const test::CoupledRun& b, double until) {
+    Differences d;
+    EXPECT_EQ(a.result.samples.size(), b.result.samples.size());
+    const std::size_t n = std::min(a.result.samples.size(), b.result.samples.size());
+    for (std::size_t k = 0; k < n; ++k) {
+        const vehicle::Sample& x = a.result.samples[k];
+        const vehicle::Sample& y = b.result.samples[k];
+        EXPECT_DOUBLE_EQ(x.time, y.time);
+        if (x.time > until + 1e-9) break;
+        d.pitch = std::max(d.pitch, std::abs(x.cardan.y() - y.cardan.y()));
+        d.speed = std::max(d.speed, std::abs(x.speed - y.speed));
+        d.front_load = std::max(d.front_load, std::abs(test::front_axle_load(x) - test::front_axle_load(y)));
+    }
+    return d;
+}
+
+double order(double coarse, double fine) { return std::log2(coarse / fine); }
+
+struct Orders {
+    double pitch, speed, front_load;
+};
+
+Orders orders(const std::vector<test::CoupledRun>& runs, double until, const char* label) {
+    const Differences c = differences(runs[0], runs[1], until);
+    const Differences f = differences(runs[1], runs[2], until);
+    const Orders p{order(c.pitch, f.pitch), order(c.speed, f.speed), order(c.front_load, f.front_load)};
+    std::printf("%s: d(1, 0.5 ms) / d(0.5, 0.25 ms): pitch %.3g / %.3g rad (p = %.2f), speed %.3g / "
+                "%.3g m/s (p = %.2f), front load %.3g / %.3g N (p = %.2f)\n",
+                label, c.pitch, f.pitch, p.pitch, c.speed, f.speed, p.speed, c.front_load,
+                f.front_load, p.front_load);
+    return p;
+}
+
+std::vector<test::CoupledRun> runs_at_three_intervals(const cargo::ParticleCargo& settled,
+                                                      bool rigid_split,
+                                                      const vehicle::ManoeuvreConfig& braking) {
+    vehicle::TruckParameters truck = test::truck_18t();
+    truck.timestep = 2.5e-4;
+    std::vector<test::CoupledRun> runs;
+    for (double h : {1e-3, 5e-4, 2.5e-4}) {
+        cosim::ParticleCargoModel cargo(std::make_unique<cargo::ParticleCargo>(settled));
+        cosim::CouplerConfig config;
+        config.exchange_interval = h;
+        config.rigid_split = rigid_split;
+        runs.push_back(test::run_coupled(truck, cargo, config, braking));
+    }
+    return runs;
+}
+
+TEST(Coupler, WholeWrenchExchangeConvergesFirstOrderInTheInterval) {
+    omp_set_num_threads(1);
+    constexpr double expected_order = 1.0, tolerance = 0.1;
+    test::SphereCargoSpec sphere;
+    sphere.mass = 2000.0;
+    sphere.dt = 1.25e-4;  // divides every interval
+    const vehicle::ManoeuvreConfig braking = test::short_braking(0.6, 0.1, 3);
+    const auto runs = runs_at_three_intervals(test::make_sphere_cargo(sphere), false, braking);
+    const Orders p = orders(runs, braking.time_limit, "sphere, whole wrench");
+    EXPECT_NEAR(p.pitch, expected_order, tolerance);
+    EXPECT_NEAR(p.speed, expected_order, tolerance);
+    EXPECT_NEAR(p.front_load, expected_order, tolerance);
+}
+
+TEST(Coupler, ConvergesFirstOrderInTheInterval) {
+    omp_set_num_threads(1);
+    constexpr double expected_order = 1.0, tolerance = 0.4;
+    constexpr double speed_tolerance = 2.5e-3;  // x entry speed, whole run
+    constexpr double before_surge = 0.2;        // [s]
+    const vehicle::ManoeuvreConfig braking = test::short_braking(1.0, 0.1, 3);
+    const auto runs = runs_at_three_intervals(test::make_granular_cargo({}), true, braking);
+
+    const Orders early = orders(runs, before_surge, "granular, to 0.2 s");
+    EXPECT_NEAR(early.pitch, expected_order, tolerance);
+    EXPECT_NEAR(early.speed, expected_order, tolerance);
+    EXPECT_NEAR(early.front_load, expected_order, tolerance);
+
+    const Orders whole = orders(runs, braking.time_limit, "granular, to 1 s");
+    EXPECT_NEAR(whole.pitch, expected_order, tolerance);
+    EXPECT_NEAR(whole.front_load, expected_order, tolerance);
+    EXPECT_LT(differences(runs[1], runs[2], braking.time_limit).speed,
+              speed_tolerance * braking.entry_speed);
+}
+
+}  // namespace
+}  // namespace cargodyn
