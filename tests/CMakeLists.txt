@@ -2,8 +2,10 @@ include(GoogleTest)
 
 # One GoogleTest executable per test folder, linked only to the libraries it tests (so a folder
 # builds while other subsystems are being edited); each test case becomes a CTest test. Suites
-# whose name ends in Long get the label validate_long instead of the folder's label.
+# whose name ends in Long get the label validate_long instead of the folder's label. After the
+# libraries, ENVIRONMENT VAR=value... sets the tests' environment.
 function(cargodyn_test_folder folder label)
+  cmake_parse_arguments(arg "" "" "ENVIRONMENT" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   if(NOT sources)
     return()
@@ -11,15 +13,19 @@ function(cargodyn_test_folder folder label)
   string(REPLACE "/" "_" target "test_${folder}")
   add_executable(${target} ${sources})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     CARGODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CARGODYN_BINARY="$<TARGET_FILE:cargodyn>")
   # a test suite named *Long (SphHydrostaticLong.*) runs only under `make validate`
-  gtest_discover_tests(${target} TEST_FILTER "-*Long.*"
-                       PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
-  gtest_discover_tests(${target} TEST_FILTER "*Long.*"
-                       PROPERTIES LABELS validate_long DISCOVERY_TIMEOUT 60)
+  set(environment "")
+  if(arg_ENVIRONMENT)
+    set(environment ENVIRONMENT "${arg_ENVIRONMENT}")
+  endif()
+  gtest_discover_tests(${target} TEST_FILTER "-*Long.*" DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${label} ${environment})
+  gtest_discover_tests(${target} TEST_FILTER "*Long.*" DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS validate_long ${environment})
 endfunction()
 
 cargodyn_test_folder(unit/core unit cargodyn_core)
@@ -32,6 +38,8 @@ cargodyn_test_folder(unit/scenario unit cargodyn_scenario)
 cargodyn_test_folder(unit/sph unit cargodyn_sph)
 cargodyn_test_folder(unit/cosim unit cargodyn_cosim)
 cargodyn_test_folder(validation/dem validation cargodyn_cargo)
-cargodyn_test_folder(validation/sph validation cargodyn_cargo cargodyn_io)
+# small quasi-2D scenes (at most 1,600 particles): one thread each, as ctest runs them side by side
+cargodyn_test_folder(validation/sph validation cargodyn_cargo cargodyn_io
+                     ENVIRONMENT OMP_NUM_THREADS=1)
 cargodyn_test_folder(validation/cosim validation cargodyn_cosim cargodyn_vehicle_scenario)
 cargodyn_test_folder(integration integration cargodyn_scenario cargodyn_io)

@@ -107,7 +107,9 @@ public:
     }
     void maybe_write(const cosim::LiquidCargoModel& model) {
         if (every_ <= 0 || model.time() + 1e-12 < frame_ * every_) return;
-        write_liquid_frame(dir_, *pvd_, model.cargo(), frame_++);
+        if (!liquid_) liquid_.emplace(dir_);
+        liquid_->write(model.cargo());
+        ++frame_;
     }
 
 private:
@@ -115,6 +117,7 @@ private:
     double every_;
     int frame_ = 0;
     std::optional<io::PvdIndex> pvd_;
+    std::optional<LiquidFrames> liquid_;
 };
 
 void write_cosim_json(const CoupledReport& report, const cosim::CargoProperties& properties, bool particles,

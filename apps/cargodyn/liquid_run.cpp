@@ -5,6 +5,7 @@
 #include "cargodyn/io/json_writer.hpp"
 #include "cargodyn/io/liquid_checkpoint.hpp"
 #include "cargodyn/io/vtk_writer.hpp"
+#include "cargodyn/sph/free_surface.hpp"
 
 #include <fmt/core.h>
 
@@ -50,8 +51,11 @@ io::JsonValue stage_shares(const sph::SphStep& step) {
 
 }  // namespace
 
-void write_liquid_frame(io::RunDirectory& dir, io::PvdIndex& pvd, const cargo::LiquidCargo& cargo,
-                        int index) {
+LiquidFrames::LiquidFrames(io::RunDirectory& dir)
+    : dir_(dir), particles_(dir.path("particles.pvd")), surface_(dir.path("surface.pvd")) {}
+
+void LiquidFrames::write(const cargo::LiquidCargo& cargo) {
+    const int index = frame_++;
     const auto& p = cargo.particles();
     const auto& eos = cargo.sph().equation_of_state();
     std::vector<double> pressure(p.size());
@@ -61,8 +65,15 @@ void write_liquid_frame(io::RunDirectory& dir, io::PvdIndex& pvd, const cargo::L
     std::vector<std::uint64_t> id(p.id.begin(), p.id.end());
     // radius: half the spacing, the size of the volume a particle stands for
     const std::vector<double> radius(p.size(), 0.5 * cargo.sph().config().spacing);
-    io::write_particles_vtp(dir.path(name), p.x, radius, p.v, id, extra);
-    pvd.add(cargo.time(), name);
+    io::write_particles_vtp(dir_.path(name), p.x, radius, p.v, id, extra);
+    particles_.add(cargo.time(), name);
+    if (!sph::free_surface_available()) return;
+    sph::SurfaceOptions options;
+    options.spacing = cargo.sph().config().spacing;
+    const sph::SurfaceMesh surface = sph::extract_free_surface(p.x, options);
+    const std::string surface_name = fmt::format("surface/surface_{:05d}.vtp", index);
+    io::write_mesh_vtp(dir_.path(surface_name), surface.vertices, surface.triangles);
+    surface_.add(cargo.time(), surface_name);
 }
 
 void write_settled_liquid(const scenario::Scenario& s, const SettledCargo& settled,
@@ -98,14 +109,13 @@ RunReport run_liquid_prescribed_motion(const scenario::Scenario& s, SettledCargo
     const auto motion_model = make_motion(*s.motion);
     const auto motion = [&](double t) { return motion_model->at(t); };
     io::CsvWriter csv(dir.path("timeseries.csv"), liquid_columns(), s.output.csv_precision);
-    io::PvdIndex pvd(dir.path("particles.pvd"));
+    LiquidFrames frames(dir);
 
     const double duration = s.run.duration;
     const double sample = 1.0 / s.output.samples_per_second;
     const double frame_every = s.output.frames_per_second > 0 ? 1.0 / s.output.frames_per_second : 0.0;
     const auto samples = static_cast<long>(std::ceil(duration / sample - 1e-9));
-    int frame = 0;
-    if (frame_every > 0) write_liquid_frame(dir, pvd, cargo, frame++);
+    if (frame_every > 0) frames.write(cargo);
 
     double peak_force_x = 0.0, peak_force_y = 0.0, peak_deviation = 0.0;
     Vec3 late_force = Vec3::Zero();
@@ -136,7 +146,7 @@ RunReport run_liquid_prescribed_motion(const scenario::Scenario& s, SettledCargo
         peak_force_y = std::max(peak_force_y, std::abs(w_world.force.y()));
         peak_deviation = std::max(peak_deviation, deviation);
         if (t >= 0.75 * duration) late_force += w_world.force, ++late_samples;
-        if (frame_every > 0 && t + 1e-12 >= frame * frame_every) write_liquid_frame(dir, pvd, cargo, frame++);
+        if (frame_every > 0 && t + 1e-12 >= frames.frames() * frame_every) frames.write(cargo);
         progress.update(t);
     }
     progress.finish();

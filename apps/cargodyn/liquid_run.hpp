@@ -17,9 +17,22 @@ void write_settled_liquid(const scenario::Scenario& s, const SettledCargo& settl
 RunReport run_liquid_prescribed_motion(const scenario::Scenario& s, SettledCargo& settled,
                                        io::RunDirectory& dir, bool quiet);
 
-/// One particle frame of a liquid (points with radius, velocity, density, pressure) as
-/// `particles/frame_NNNNN.vtp`, added to `pvd` at the cargo's time.
-void write_liquid_frame(io::RunDirectory& dir, io::PvdIndex& pvd, const cargo::LiquidCargo& cargo,
-                        int index);
+/// Output frames of a liquid: the particles (radius, velocity, density, pressure) as
+/// `particles/frame_NNNNN.vtp` listed in particles.pvd, and the free surface (OpenVDB level set,
+/// sph/free_surface.hpp) as `surface/surface_NNNNN.vtp` listed in surface.pvd, both in the tank
+/// frame. Without OpenVDB in the build only the particles are written.
+class LiquidFrames {
+public:
+    explicit LiquidFrames(io::RunDirectory& dir);
+    /// Write frame number `frames()` at the cargo's time.
+    void write(const cargo::LiquidCargo& cargo);
+    int frames() const { return frame_; }
+
+private:
+    io::RunDirectory& dir_;
+    io::PvdIndex particles_;
+    io::PvdIndex surface_;
+    int frame_ = 0;
+};
 
 }  // namespace cargodyn::app
