@@ -9,10 +9,10 @@
 #include "cargodyn/scenario/vehicle_tables.hpp"
 #include "cargodyn/vehicle/manoeuvre.hpp"
 #include "cargodyn/vehicle/truck_mjcf.hpp"
-#include "support/dem_scene.hpp"
 
 #include <gtest/gtest.h>
 
+#include "support/dem_scene.hpp"
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -44,11 +44,11 @@ inline vehicle::ManoeuvreConfig short_braking(double duration, double brake_star
 /// it presses on all six walls, so it moves with the tank like a body on stiff springs. Off the
 /// tank reference point, so that its weight and inertia also load the exchanged torque.
 struct SphereCargoSpec {
-    double radius = 0.5;               ///< [m]
-    double mass = 10000.0;             ///< [kg]
-    double preload = 2e-3;             ///< overlap with each wall at rest, before gravity [m]
-    double normal_stiffness = 1e9;     ///< linear spring-dashpot k_n [N/m]
-    double dt = 1e-4;                  ///< DEM step [s]
+    double radius = 0.5;                 ///< [m]
+    double mass = 10000.0;               ///< [kg]
+    double preload = 2e-3;               ///< overlap with each wall at rest, before gravity [m]
+    double normal_stiffness = 1e9;       ///< linear spring-dashpot k_n [N/m]
+    double dt = 1e-4;                    ///< DEM step [s]
     Vec3 centre = Vec3(0.6, 0.1, -0.4);  ///< [m, tank frame]
 };
 
@@ -77,12 +77,12 @@ inline cargo::ParticleCargo make_sphere_cargo(const SphereCargoSpec& s) {
 /// divides every exchange interval used (0.25 ms and up), so the cargo takes the same steps
 /// whatever the interval.
 struct GranularCargoSpec {
-    double radius = 0.1;          ///< [m]
-    double density = 20000.0;     ///< [kg/m^3]
+    double radius = 0.1;            ///< [m]
+    double density = 20000.0;       ///< [kg/m^3]
     double normal_stiffness = 1e7;  ///< [N/m]
-    double friction = 0.5;        ///< particle and wall [-]
-    double fill_fraction = 0.5;   ///< [-]
-    double dt = 1.25e-4;          ///< [s]
+    double friction = 0.5;          ///< particle and wall [-]
+    double fill_fraction = 0.5;     ///< [-]
+    double dt = 1.25e-4;            ///< [s]
 };
 
 inline cargo::ParticleCargo make_granular_cargo(const GranularCargoSpec& s) {

@@ -6,19 +6,17 @@
 // Reference: the uninterrupted run. Tolerance: none, every bit of the exchanged wrenches and of
 // the truck's final state must match (the restart takes the steps the run would have taken).
 
-#include "validation/cosim/cosim_scene.hpp"
-
 #include "cargodyn/vehicle/brake_lock.hpp"
 #include "cargodyn/vehicle/pid_driver.hpp"
 #include "cargodyn/vehicle/reference_path.hpp"
 
 #include <gtest/gtest.h>
 
-#include <omp.h>
-
+#include "validation/cosim/cosim_scene.hpp"
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <omp.h>
 
 namespace cargodyn {
 namespace {
@@ -54,9 +52,9 @@ void run_steps(vehicle::Truck& truck, vehicle::PidDriver& driver, cosim::Coupler
         controls.road_friction = m.road_friction;
         controls.steering_angle = driver.steering_angle();
         for (int i = 0; i < vehicle::wheel_count; ++i)
-            controls.brake_torque[i] = vehicle::ramped_brake_torque(
-                m.brake_torque[i < 2 ? 0 : 1], t, m.brake_start_time,
-                truck.parameters().brakes.ramp_time);
+            controls.brake_torque[i] =
+                vehicle::ramped_brake_torque(m.brake_torque[i < 2 ? 0 : 1], t, m.brake_start_time,
+                                             truck.parameters().brakes.ramp_time);
         truck.set_controls(controls);
         coupler.before_vehicle_step(truck);
         truck.step();

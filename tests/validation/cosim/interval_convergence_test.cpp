@@ -9,21 +9,19 @@
 //   order alone (measured p = 1.00 for pitch, speed and front axle load). Tolerance 0.1.
 // - the small granular cargo (65 spheres, 5.4 t) with the rigid split, braking at load case 3 for
 //   1 s. Before the surge (to 0.2 s, 0.1 s into the brake ramp) measured p = 1.07, 1.02, 1.00 for
-//   pitch, speed and front load. Over the whole second the differences carry a second part that is not
-//   smooth in H: the collisions and stick-slip of the surging particles happen a little earlier or
-//   later (the granular motion amplifies small changes), so pitch and front load, dominated by the
-//   systematic part, give p = 1.24 and 0.99, while the speed, which integrates the non-smooth
+//   pitch, speed and front load. Over the whole second the differences carry a second part that is
+//   not smooth in H: the collisions and stick-slip of the surging particles happen a little earlier
+//   or later (the granular motion amplifies small changes), so pitch and front load, dominated by
+//   the systematic part, give p = 1.24 and 0.99, while the speed, which integrates the non-smooth
 //   part, gives p = 0.11 (its differences stay below 1.3e-3 of the entry speed). Tolerance 0.4 on
 //   p, and 2.5e-3 of the entry speed for the speed difference over the whole run.
 
-#include "validation/cosim/cosim_scene.hpp"
-
 #include <gtest/gtest.h>
 
-#include <omp.h>
-
+#include "validation/cosim/cosim_scene.hpp"
 #include <cmath>
 #include <cstdio>
+#include <omp.h>
 
 namespace cargodyn {
 namespace {
@@ -44,7 +42,8 @@ Differences differences(const test::CoupledRun& a, const test::CoupledRun& b, do
         if (x.time > until + 1e-9) break;
         d.pitch = std::max(d.pitch, std::abs(x.cardan.y() - y.cardan.y()));
         d.speed = std::max(d.speed, std::abs(x.speed - y.speed));
-        d.front_load = std::max(d.front_load, std::abs(test::front_axle_load(x) - test::front_axle_load(y)));
+        d.front_load =
+            std::max(d.front_load, std::abs(test::front_axle_load(x) - test::front_axle_load(y)));
     }
     return d;
 }
@@ -58,11 +57,13 @@ struct Orders {
 Orders orders(const std::vector<test::CoupledRun>& runs, double until, const char* label) {
     const Differences c = differences(runs[0], runs[1], until);
     const Differences f = differences(runs[1], runs[2], until);
-    const Orders p{order(c.pitch, f.pitch), order(c.speed, f.speed), order(c.front_load, f.front_load)};
-    std::printf("%s: d(1, 0.5 ms) / d(0.5, 0.25 ms): pitch %.3g / %.3g rad (p = %.2f), speed %.3g / "
-                "%.3g m/s (p = %.2f), front load %.3g / %.3g N (p = %.2f)\n",
-                label, c.pitch, f.pitch, p.pitch, c.speed, f.speed, p.speed, c.front_load,
-                f.front_load, p.front_load);
+    const Orders p{order(c.pitch, f.pitch), order(c.speed, f.speed),
+                   order(c.front_load, f.front_load)};
+    std::printf(
+        "%s: d(1, 0.5 ms) / d(0.5, 0.25 ms): pitch %.3g / %.3g rad (p = %.2f), speed %.3g / "
+        "%.3g m/s (p = %.2f), front load %.3g / %.3g N (p = %.2f)\n",
+        label, c.pitch, f.pitch, p.pitch, c.speed, f.speed, p.speed, c.front_load, f.front_load,
+        p.front_load);
     return p;
 }
 

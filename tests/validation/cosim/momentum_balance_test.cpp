@@ -16,23 +16,21 @@
 // (delta up to 2.4 mm at 1 m/s impacts with k_n = 1e7 N/m, F_t up to mu k_n delta: 30 N m;
 // measured 8e-4 M g x 1 m; bound 1.5e-3 M g x 1 m).
 
-#include "validation/cosim/cosim_scene.hpp"
-
 #include <gtest/gtest.h>
 
-#include <omp.h>
-
+#include "validation/cosim/cosim_scene.hpp"
 #include <cstdio>
+#include <omp.h>
 
 namespace cargodyn {
 namespace {
 
 struct Momenta {
-    Vec3 linear = Vec3::Zero();         ///< P [kg m/s, world]
+    Vec3 linear = Vec3::Zero();  ///< P [kg m/s, world]
     /// L_rel = sum r_i x m_i (u_i - V_O) + I_i omega_i, about O with velocities relative to O's
     /// translation [kg m^2/s, world]
     Vec3 angular = Vec3::Zero();
-    Vec3 load_moment = Vec3::Zero();    ///< sum r_i x m_i (g - a_O) about O [N m, world]
+    Vec3 load_moment = Vec3::Zero();  ///< sum r_i x m_i (g - a_O) about O [N m, world]
 };
 
 Momenta momenta_of(const particles::ParticleSet& set, const TankMotion& tank, const Vec3& g) {
@@ -69,7 +67,7 @@ struct IntervalBalance {
 
 /// The particle cargo with its momenta recorded around every advance.
 class BalanceRecorder final : public cosim::CargoModel {
-public:
+  public:
     explicit BalanceRecorder(cosim::ParticleCargoModel& inner) : inner_(inner) {}
 
     cosim::CargoProperties properties() const override { return inner_.properties(); }
@@ -106,13 +104,13 @@ public:
 
     std::vector<IntervalBalance> balances;
 
-private:
+  private:
     cosim::ParticleCargoModel& inner_;
 };
 
 TEST(CargoWrench, EqualsWeightMinusRateOfMomentumOverEachInterval) {
     omp_set_num_threads(1);  // a hundred particles: threads cost more than they save
-    constexpr double force_residual = 1e-4;    // x M g
+    constexpr double force_residual = 1e-4;     // x M g
     constexpr double torque_residual = 1.5e-3;  // x M g x 1 m
 
     cosim::ParticleCargoModel cargo(
@@ -124,7 +122,7 @@ TEST(CargoWrench, EqualsWeightMinusRateOfMomentumOverEachInterval) {
         test::run_coupled(test::truck_18t(), recorder, {}, test::short_braking(1.0, 0.1, 3));
 
     ASSERT_GT(recorder.balances.size(), 900u);
-    double largest_force = 0.0, largest_torque = 0.0;    // |mean - predicted|
+    double largest_force = 0.0, largest_torque = 0.0;                    // |mean - predicted|
     double largest_force_residual = 0.0, largest_torque_residual = 0.0;  // / (M g)
     double largest_inertial = 0.0;  // |predicted - M g|: the comparison is not of weights
     // from the second interval on: the first starts from the forces of the last settling step,
@@ -141,18 +139,19 @@ TEST(CargoWrench, EqualsWeightMinusRateOfMomentumOverEachInterval) {
         }
         largest_force = std::max(largest_force, df.cwiseAbs().maxCoeff());
         largest_torque = std::max(largest_torque, dt.cwiseAbs().maxCoeff());
-        largest_force_residual = std::max(
-            largest_force_residual, (df - b.averaging.force).cwiseAbs().maxCoeff() / weight);
+        largest_force_residual = std::max(largest_force_residual,
+                                          (df - b.averaging.force).cwiseAbs().maxCoeff() / weight);
         largest_torque_residual = std::max(
             largest_torque_residual, (dt - b.averaging.torque).cwiseAbs().maxCoeff() / weight);
-        largest_inertial = std::max(
-            largest_inertial,
-            (b.predicted.force - properties.mass * Vec3(0, 0, -standard_gravity)).norm());
+        largest_inertial =
+            std::max(largest_inertial,
+                     (b.predicted.force - properties.mass * Vec3(0, 0, -standard_gravity)).norm());
     }
-    std::printf("%zu particles, %.0f kg; largest |mean - predicted| %.3g N, %.3g N m; after the "
-                "averaging term %.3g M g, %.3g M g m; largest inertial force %.3g N\n",
-                static_cast<std::size_t>(properties.particles), properties.mass, largest_force,
-                largest_torque, largest_force_residual, largest_torque_residual, largest_inertial);
+    std::printf(
+        "%zu particles, %.0f kg; largest |mean - predicted| %.3g N, %.3g N m; after the "
+        "averaging term %.3g M g, %.3g M g m; largest inertial force %.3g N\n",
+        static_cast<std::size_t>(properties.particles), properties.mass, largest_force,
+        largest_torque, largest_force_residual, largest_torque_residual, largest_inertial);
     EXPECT_LT(largest_force_residual, force_residual);
     EXPECT_LT(largest_torque_residual, torque_residual);
     // the tank decelerated the cargo: its momentum changed by more than a tenth of its weight

@@ -13,10 +13,9 @@
 // load transfer (about 50 N). A torque dropped from the whole wrench, or 5 % of the rigid
 // pitch torque left in the split, fails them by 10 to 100 times.
 
-#include "validation/cosim/cosim_scene.hpp"
-
 #include <gtest/gtest.h>
 
+#include "validation/cosim/cosim_scene.hpp"
 #include <cstdio>
 #include <omp.h>
 
@@ -77,9 +76,10 @@ TEST_P(RigidEquivalence, BrakingMatchesTheTruckWithTheRigidTwin) {
     const Comparison d = compare(coupled.result, rigid);
     const double peak_pitch = largest_value(rigid, [](const auto& s) { return s.cardan.y(); });
     const double transfer = peak_load_transfer(rigid);
-    std::printf("split %d: speed %.3g m/s (of 20), pitch %.3g rad (peak %.3g), front %.3g N, "
-                "rear %.3g N (transfer %.3g N)\n",
-                rigid_split, d.speed, d.pitch, peak_pitch, d.front_load, d.rear_load, transfer);
+    std::printf(
+        "split %d: speed %.3g m/s (of 20), pitch %.3g rad (peak %.3g), front %.3g N, "
+        "rear %.3g N (transfer %.3g N)\n",
+        rigid_split, d.speed, d.pitch, peak_pitch, d.front_load, d.rear_load, transfer);
 
     EXPECT_LT(d.speed, speed_tolerance * braking.entry_speed);
     EXPECT_LT(d.pitch, relative_tolerance * peak_pitch);
@@ -90,10 +90,9 @@ TEST_P(RigidEquivalence, BrakingMatchesTheTruckWithTheRigidTwin) {
     EXPECT_GT(transfer, 2e4);
 }
 
-INSTANTIATE_TEST_SUITE_P(Coupler, RigidEquivalence, ::testing::Bool(),
-                         [](const auto& info) {
-                             return info.param ? "RigidSplit" : "WholeWrench";
-                         });
+INSTANTIATE_TEST_SUITE_P(Coupler, RigidEquivalence, ::testing::Bool(), [](const auto& info) {
+    return info.param ? "RigidSplit" : "WholeWrench";
+});
 
 }  // namespace
 }  // namespace cargodyn

@@ -6,18 +6,16 @@
 // both cargo models take the same steps on one thread each, so every exchanged wrench and every
 // truck sample must have identical bits.
 
-#include "validation/cosim/cosim_scene.hpp"
-
 #include "cargodyn/cosim/tcp_client.hpp"
 #include "cargodyn/cosim/tcp_server.hpp"
-#include "unit/cosim/tcp_peers.hpp"
 
 #include <gtest/gtest.h>
 
-#include <omp.h>
-
+#include "unit/cosim/tcp_peers.hpp"
+#include "validation/cosim/cosim_scene.hpp"
 #include <bit>
 #include <cstdint>
+#include <omp.h>
 
 namespace cargodyn {
 namespace {
@@ -50,8 +48,8 @@ TEST(CoupledRun, OverTcpEqualsInProcessBitForBit) {
 
     cosim::ServerOptions server_options;
     server_options.quiet = true;
-    cosim::testing::ServerThread server(server_options,
-                                        [&] { return std::unique_ptr<cosim::CargoModel>(make_model()); });
+    cosim::testing::ServerThread server(
+        server_options, [&] { return std::unique_ptr<cosim::CargoModel>(make_model()); });
     cosim::ClientOptions client_options;
     client_options.port = server.port();
     client_options.exchange_interval = config.exchange_interval;
@@ -81,7 +79,8 @@ TEST(CoupledRun, OverTcpEqualsInProcessBitForBit) {
     }
     // the series compared are not those of a cargo at rest: the surge loaded the tank
     double largest_x = 0.0;
-    for (const auto& r : in_process.exchanges) largest_x = std::max(largest_x, std::abs(r.cargo.force.x()));
+    for (const auto& r : in_process.exchanges)
+        largest_x = std::max(largest_x, std::abs(r.cargo.force.x()));
     EXPECT_GT(largest_x, 0.3 * local->properties().mass * standard_gravity);
 }
 
