@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "cargodyn/core/error.hpp"
 #include "cargodyn/scenario/vehicle_tables.hpp"
 #include "cargodyn/vehicle/truck.hpp"
 #include "cargodyn/vehicle/truck_mjcf.hpp"
@@ -104,6 +105,53 @@ TEST(TruckTankMotion, FollowsTheTruckAtConstantSpeed) {
     EXPECT_NEAR(m.position.z(), p.tank.reference_point.z(), 0.01);
     EXPECT_LT(m.acceleration.norm(), 0.5) << "rolling resistance only (~0.06 m/s^2)";
     EXPECT_NEAR(m.rotation_tank_to_world.determinant(), 1.0, 1e-9);
+}
+
+// Checkpoints: a truck restored from save_state() into a fresh Truck takes the same steps, bit for
+// bit, as the one that went on (braking, so tyre relaxation states and brake forces matter).
+void brake_steps(Truck& truck, int steps) {
+    TruckControls controls;
+    controls.brake_torque = {8000.0, 8000.0, 4000.0, 4000.0};
+    controls.steering_angle = 0.01;
+    truck.set_controls(controls);
+    truck.set_cargo_wrench({Vec3(-2000.0, 100.0, 0.0), Vec3(0.0, 500.0, 0.0)});
+    for (int k = 0; k < steps; ++k) truck.step();
+}
+
+TEST(TruckState, RestoredTruckContinuesBitForBit) {
+    const TruckParameters p = default_truck();
+    Truck truck(p);
+    truck.set_speed(20.0);
+    brake_steps(truck, 400);
+    const TruckState saved = truck.save_state();
+    brake_steps(truck, 400);
+
+    Truck restarted(p);
+    restarted.restore_state(saved);
+    brake_steps(restarted, 400);
+
+    const TruckState a = truck.save_state(), b = restarted.save_state();
+    EXPECT_EQ(a.time, b.time);
+    ASSERT_EQ(a.qpos.size(), b.qpos.size());
+    for (std::size_t k = 0; k < a.qpos.size(); ++k) EXPECT_EQ(a.qpos[k], b.qpos[k]) << k;
+    for (std::size_t k = 0; k < a.qvel.size(); ++k) EXPECT_EQ(a.qvel[k], b.qvel[k]) << k;
+    for (int i = 0; i < wheel_count; ++i) {
+        EXPECT_EQ(truck.wheel(i).longitudinal_force, restarted.wheel(i).longitudinal_force) << i;
+        EXPECT_EQ(truck.wheel(i).slip_ratio, restarted.wheel(i).slip_ratio) << i;
+    }
+    const TankMotion ma = truck.tank_motion(), mb = restarted.tank_motion();
+    EXPECT_EQ(ma.acceleration, mb.acceleration);
+    EXPECT_EQ(ma.angular_velocity, mb.angular_velocity);
+    // the truck moved on between the save and the end: not a comparison of equal starts
+    EXPECT_LT(a.qvel[0], saved.qvel[0] - 0.5);
+}
+
+TEST(TruckState, StateOfAnotherModelIsRefused) {
+    const TruckParameters p = default_truck();
+    Truck truck(p);
+    TruckState state = truck.save_state();
+    state.qpos.pop_back();
+    EXPECT_THROW(truck.restore_state(state), Error);
 }
 
 }  // namespace

@@ -81,6 +81,7 @@ struct GranularCargoSpec {
     double density = 20000.0;       ///< [kg/m^3]
     double normal_stiffness = 1e7;  ///< [N/m]
     double friction = 0.5;          ///< particle and wall [-]
+    double rolling_friction = 0.0;  ///< rolling resistance coefficient [-]
     double fill_fraction = 0.5;     ///< [-]
     double dt = 1.25e-4;            ///< [s]
 };
@@ -88,6 +89,7 @@ struct GranularCargoSpec {
 inline cargo::ParticleCargo make_granular_cargo(const GranularCargoSpec& s) {
     dem::Material m = linear_material(0.5, s.friction, s.normal_stiffness);
     m.density = s.density;
+    m.rolling_friction = s.rolling_friction;
     const auto tank = geometry::make_box_tank(2.0, 1.0, 1.0, 1, 0.0);
     cargo::FillSpec fill;
     fill.radius = s.radius;
