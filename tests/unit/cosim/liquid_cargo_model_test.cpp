@@ -1,0 +1,93 @@
+// LiquidCargoModel: the liquid behind the co-simulation interface lands on each interval's end,
+// returns the wrench in world axes about the tank reference point, refuses an interval that does
+// not start at its time, and continues from a saved state as it would have without the save.
+// References: statics (a liquid at rest in a tank at rest puts its weight on the tank), the
+// rotation of a wrench between frames, and the state itself. Tolerances: 2 % for the weight
+// (averaged over 20 intervals, 2.5 acoustic periods 4 H / c0 of the freshly filled liquid), 1e-9
+// relative for the rotation (round-off) and for the restart
+// (the neighbour lists are rebuilt in another order, so sums differ by round-off).
+#include "cargodyn/cosim/liquid_cargo_model.hpp"
+
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/geometry/tank_builders.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace cargodyn::cosim {
+namespace {
+
+std::unique_ptr<cargo::LiquidCargo> small_liquid() {
+    sph::SphConfig c;
+    c.spacing = 0.01;
+    c.speed_of_sound = 10.0;
+    const auto tank = geometry::make_box_tank(0.06, 0.04, 0.08, 1, 0.0);
+    cargo::LiquidFillSpec spec;
+    spec.depth = 0.04;
+    return std::make_unique<cargo::LiquidCargo>(tank, cargo::fill_liquid(tank, c, spec), c);
+}
+
+/// A tank at rest, turned by `yaw` [rad] about the world z axis.
+TankMotionInterval at_rest(double t0, double t1, double yaw = 0.0) {
+    TankMotionInterval i;
+    i.t_begin = t0;
+    i.t_end = t1;
+    i.begin.rotation_tank_to_world = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+    i.end.rotation_tank_to_world = i.begin.rotation_tank_to_world;
+    return i;
+}
+
+TEST(LiquidCargoModel, LandsOnTheIntervalEndAndCarriesTheWeight) {
+    constexpr double tolerance = 0.02;
+    LiquidCargoModel model(small_liquid());
+    const double weight = model.properties().mass * standard_gravity;
+    constexpr int intervals = 20;
+    Vec3 mean = Vec3::Zero();
+    for (int k = 0; k < intervals; ++k)
+        mean += model.advance(at_rest(k * 1e-3, (k + 1) * 1e-3)).force / intervals;
+    EXPECT_EQ(model.time(), intervals * 1e-3);
+    EXPECT_NEAR(mean.z(), -weight, tolerance * weight);
+    EXPECT_EQ(model.properties().particles, 6u * 4u * 4u);
+}
+
+TEST(LiquidCargoModel, WrenchIsInWorldAxes) {
+    // a tank turned 90 degrees about z: a lateral tank-frame force shows up along world x
+    constexpr double yaw = 0.5 * std::numbers::pi;
+    LiquidCargoModel turned(small_liquid());
+    auto tank_frame = small_liquid();
+    TankMotionInterval i = at_rest(0.0, 0.01, yaw);
+    i.begin.acceleration = i.end.acceleration = Vec3(0.0, 2.0, 0.0);  // world y = tank x
+    const Wrench world = turned.advance(i);
+    const auto push = [](double) {
+        TankMotion m;
+        m.acceleration = Vec3(2.0, 0.0, 0.0);  // the same push in tank axes
+        return m;
+    };
+    const Wrench tank = tank_frame->advance(0.01, push);
+    const Mat3 r = i.begin.rotation_tank_to_world;
+    EXPECT_LT((world.force - r * tank.force).norm(), 1e-9 * tank.force.norm());
+    EXPECT_LT((world.torque - r * tank.torque).norm(), 1e-9 * (tank.torque.norm() + 1.0));
+}
+
+TEST(LiquidCargoModel, RefusesAnIntervalThatDoesNotStartAtItsTime) {
+    LiquidCargoModel model(small_liquid());
+    EXPECT_THROW(model.advance(at_rest(0.5, 0.6)), SimulationError);
+}
+
+TEST(LiquidCargoModel, ContinuesFromASavedStateAsWithoutTheSave) {
+    constexpr double tolerance = 1e-9;
+    LiquidCargoModel model(small_liquid());
+    model.advance(at_rest(0.0, 0.005));
+    const auto saved = model.save_state();
+    const Wrench straight = model.advance(at_rest(0.005, 0.006));
+    model.restore_state(saved);
+    EXPECT_EQ(model.time(), 0.005);
+    const Wrench again = model.advance(at_rest(0.005, 0.006));
+    EXPECT_NEAR(again.force.z(), straight.force.z(), tolerance * std::abs(straight.force.z()));
+    EXPECT_LT((again.force - straight.force).norm(), tolerance * straight.force.norm());
+}
+
+}  // namespace
+}  // namespace cargodyn::cosim
