@@ -5,6 +5,7 @@
 #include "commands.hpp"
 
 #include "cargodyn/core/error.hpp"
+#include "cargodyn/scenario/coupling_config.hpp"
 #include "cargodyn/scenario/describe.hpp"
 #include "cargodyn/scenario/load_scenario.hpp"
 #include "cargodyn/scenario/vehicle_run.hpp"
@@ -57,7 +58,10 @@ int check(const std::filesystem::path& file, const CommonOptions& options) {
         make_tank(s);  // the mesh must be closed and oriented
         (void)time_step(s);
     }
-    if (s.has_vehicle) (void)scenario::load_vehicle_scenario(file);
+    if (s.has_vehicle) {
+        (void)scenario::load_vehicle_scenario(file);
+        (void)scenario::load_coupling(file);
+    }
     fmt::print("{}: ok\n{}\n", file.string(), scenario::describe(s));
     return 0;
 }

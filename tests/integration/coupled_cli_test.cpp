@@ -133,5 +133,24 @@ TEST_F(CoupledCli, CompareOverlaysRunsAndTabulatesThem) {
     EXPECT_FALSE(fs::exists(dir_ / "c2"));
 }
 
+TEST_F(CoupledCli, BadCouplingTablesAreNamedAndAnAbsentServerIsAClearError) {
+    const auto misspelt = run_cli("check " + scenario("misspelt", "granular", "exchange_intervall = 0.002").string());
+    EXPECT_EQ(misspelt.exit_code, 2) << misspelt.output;
+    EXPECT_NE(misspelt.output.find("exchange_intervall"), std::string::npos) << misspelt.output;
+
+    const auto no_port = run_cli("check " + scenario("no_port", "granular", "transport = \"tcp\"").string());
+    EXPECT_EQ(no_port.exit_code, 2) << no_port.output;
+    EXPECT_NE(no_port.output.find("port"), std::string::npos) << no_port.output;
+
+    // nobody listens on port 1: the run stops with a protocol error and leaves no folder behind
+    const auto out = dir_ / "out";
+    const auto absent = run_cli("run -q " +
+                                scenario("absent", "granular", "transport = \"tcp\"\nport = 1\ntimeout = 2.0").string() +
+                                " -o " + out.string());
+    EXPECT_EQ(absent.exit_code, 5) << absent.output;
+    EXPECT_NE(absent.output.find("127.0.0.1"), std::string::npos) << absent.output;
+    EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace cargodyn
