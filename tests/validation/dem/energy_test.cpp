@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 namespace cargodyn {
@@ -51,6 +52,8 @@ TEST(Energy, NoDriftWithoutDampingAndFriction) {
         const double e = particles::kinetic_energy(cargo.particles()) + elastic_energy(cargo, kn);
         worst = std::max(worst, std::abs(e - e0) / e0);
     }
+    std::printf("measured: largest relative energy error %.3g over %zu steps, %zu list builds\n", worst,
+                cargo.steps_taken(), cargo.dem().neighbors().build_count());
     EXPECT_GE(cargo.steps_taken(), 100000u);
     EXPECT_LT(worst, 1e-3);
     EXPECT_GT(cargo.dem().neighbors().build_count(), 10u) << "the list was rebuilt many times";

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace cargodyn {
 namespace {
@@ -55,6 +56,10 @@ TEST_P(HertzImpact, PeakForceOverlapAndDurationMatchHertz) {
         if (f > 0 && t_start < 0) t_start = cargo.time() - dt;  // contact began within the step
         if (f == 0 && t_start >= 0) t_end = cargo.time();
     }
+    std::printf("measured (%s): F_max %.5g N (Hertz %.5g), delta_max %.5g m (%.5g), t_c %.5g s "
+                "(%.5g), rebound %.5g of the impact speed\n",
+                a.name, peak_force, f_max, peak_overlap, delta_max, t_end - t_start, t_c,
+                cargo.particles().v[0].z() / speed);
     EXPECT_NEAR(peak_force, f_max, 0.02 * f_max) << a.name;
     EXPECT_NEAR(peak_overlap, delta_max, 0.02 * delta_max) << a.name;
     EXPECT_NEAR(t_end - t_start, t_c, 0.02 * t_c) << a.name;

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cstdio>
 #include <map>
 
 namespace cargodyn {
@@ -48,6 +49,12 @@ TEST(SettledCargo, WrenchAtRestIsTheWeight) {
     ASSERT_GT(cargo.particles().size(), 500u);
     // average over 0.1 s at rest
     const Wrench w = cargo.advance(0.1, test::at_rest);
+    std::printf("measured: %zu particles, F = (%.3g, %.3g, %.6g) W, T = (%.3g, %.3g, %.3g) W L, "
+                "max overlap %.3g of the radius\n",
+                cargo.particles().size(), w.force.x() / weight, w.force.y() / weight,
+                w.force.z() / weight, w.torque.x() / (weight * length),
+                w.torque.y() / (weight * length), w.torque.z() / (weight * length),
+                cargo.dem().max_overlap() / 0.005);
     EXPECT_NEAR(w.force.z(), -weight, 0.005 * weight);
     EXPECT_NEAR(w.force.x(), 0.0, 0.005 * weight);
     EXPECT_NEAR(w.force.y(), 0.0, 0.005 * weight);
@@ -87,6 +94,8 @@ TEST(SettledCargo, ConstantDecelerationGivesMassTimesDeceleration) {
     const auto motion = [&](double t) { return braking->at(t); };
     cargo.advance(0.4, motion);  // transient: the bed shifts forward and settles
     const Wrench w = cargo.advance(0.6, motion);
+    std::printf("measured: F_x / (m a) = %.5f, F_z / (m g) = %.5f\n", w.force.x() / (mass * a),
+                -w.force.z() / (mass * standard_gravity));
     EXPECT_NEAR(w.force.x(), mass * a, 0.02 * mass * a);
     EXPECT_NEAR(w.force.z(), -mass * standard_gravity, 0.02 * mass * standard_gravity);
 }

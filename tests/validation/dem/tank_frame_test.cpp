@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 
 namespace cargodyn {
@@ -154,6 +155,9 @@ TEST(TankFrame, EqualsWorldFrameReferenceUnderRollAndTranslation) {
             largest = std::max(largest, a.force.cwiseAbs().maxCoeff());
         }
     }
+    std::printf("measured: largest tank-frame minus world-frame wrench difference %.3g of the weight "
+                "(force, torque / 0.1 m), largest wall force %.3g of the weight\n",
+                worst / weight, largest / weight);
     EXPECT_LT(worst, 0.001 * weight) << "weight " << weight;
     EXPECT_GT(largest, 0.9 * weight) << "the walls carried the cargo";
     EXPECT_EQ(tank_frame.dem().contact_count(), 6u) << "the stacks stood";

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "cargodyn/scenario/vehicle_tables.hpp"
 #include "cargodyn/vehicle/manoeuvre.hpp"
@@ -75,6 +76,8 @@ TEST(StraightBraking, MeanDecelerationEqualsBrakeTorqueOverRadiusAndMass) {
     const double rolling = p.front_axle.tyre.similarity.rolling_resistance * mass * g;
     const double expected = (brake_force + rolling) / (mass + rotating);
 
+    std::printf("measured: deceleration %.4g m/s^2, expected %.4g, ratio %.4f\n",
+                plateau.deceleration, expected, plateau.deceleration / expected);
     EXPECT_NEAR(plateau.deceleration / expected, 1.0, tolerance)
         << "measured " << plateau.deceleration << " m/s^2, expected " << expected;
     EXPECT_TRUE(r.summary.stopped);
@@ -94,6 +97,8 @@ TEST(StraightBraking, DynamicLoadTransferEqualsMassTimesDecelerationTimesHeightO
         const Plateau plateau = constant_torque_phase(r, m, p.brakes.ramp_time);
         const double transfer = plateau.front_load - static_axle_loads(p)[0];
         const double expected = total_mass(p) * plateau.deceleration * plateau.cg_height / wheelbase(p);
+        std::printf("measured (load case %d): load transfer %.5g N, m a h / l %.5g N, ratio %.4f\n",
+                    load_case, transfer, expected, transfer / expected);
         EXPECT_NEAR(transfer / expected, 1.0, tolerance)
             << "load case " << load_case << ": " << transfer << " N vs " << expected << " N";
     }
@@ -119,6 +124,9 @@ TEST(StraightBraking, TorqueBeyondFrictionLimitLocksWheelsWithoutChatter) {
             ASSERT_LT(std::abs(s.wheels[i].relative_spin), 0.01) << wheel_names[i] << " at " << s.time;
         }
     }
+    std::printf("measured: first lock %.3f s front, %.3f s rear; mean deceleration %.3g g\n",
+                *r.summary.first_lock_time[0], *r.summary.first_lock_time[2],
+                r.summary.mean_deceleration / p.gravity);
     // 2:1 front/rear torque against 42/58 axle loads: the front wheels lock first (sec. 2d)
     EXPECT_LT(*r.summary.first_lock_time[0], *r.summary.first_lock_time[2]);
     // sliding on all wheels: the deceleration is bounded by mu g
