@@ -120,10 +120,20 @@ private:
     std::optional<LiquidFrames> liquid_;
 };
 
-void write_cosim_json(const CoupledReport& report, const cosim::CargoProperties& properties, bool particles,
-                      const scenario::CouplingConfig& coupling, double simulated, const std::filesystem::path& file) {
+const char* model_name(scenario::CargoModelKind kind) {
+    switch (kind) {
+        case scenario::CargoModelKind::granular: return "granular";
+        case scenario::CargoModelKind::liquid: return "liquid";
+        case scenario::CargoModelKind::rigid: return "rigid";
+    }
+    return "?";
+}
+
+void write_cosim_json(const CoupledReport& report, const cosim::CargoProperties& properties,
+                      scenario::CargoModelKind model, const scenario::CouplingConfig& coupling, double simulated,
+                      const std::filesystem::path& file) {
     io::JsonValue o = io::JsonValue::object();
-    o["cargo_model"] = particles ? "granular" : "rigid";
+    o["cargo_model"] = model_name(model);
     o["transport"] = coupling.transport == scenario::Transport::tcp ? "tcp" : "in_process";
     o["particles"] = properties.particles;
     o["cargo_mass_kg"] = properties.mass;
@@ -152,7 +162,18 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
     const auto& properties = side.properties;
     vehicle.truck.tank.cargo = cosim::equivalent_rigid_body(properties, vehicle.truck.tank.reference_point);
     const bool particles = s.cargo.model != scenario::CargoModelKind::rigid;
-    if (particles && !coupling.rigid_split) vehicle.truck.tank.cargo.mass = 1e-6 * properties.mass;
+    if (particles && !coupling.rigid_split) {
+        // a cargo body of negligible mass and inertia; the whole particle wrench goes across.
+        // Known limit: the suspension's design position is then that of an empty truck.
+        auto& body = vehicle.truck.tank.cargo;
+        body.mass *= 1e-6, body.inertia *= 1e-6, body.products *= 1e-6;
+        if (!quiet && properties.mass > 0.5 * (vehicle::total_mass(vehicle.truck) - body.mass))
+            fmt::print(stderr,
+                       "cargodyn: warning: [coupling] rigid_split = false with a cargo of {:.0f} kg: the "
+                       "explicit exchange of the whole wrench diverges on this truck above about half "
+                       "its empty mass (docs/cosim.md)\n",
+                       properties.mass);
+    }
 
     CoupledReport report;
     vehicle::ManoeuvreResult result;
@@ -184,7 +205,7 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
 
     scenario::write_vehicle_timeseries(result, dir.path("timeseries.csv"), vehicle.csv_precision);
     scenario::write_vehicle_summary(vehicle, result, dir.path("summary.json"));
-    write_cosim_json(report, properties, particles, coupling, result.summary.duration, dir.path("cosim.json"));
+    write_cosim_json(report, properties, s.cargo.model, coupling, result.summary.duration, dir.path("cosim.json"));
     if (vehicle.figures) scenario::plot_vehicle_figures(dir.temporary(), quiet);
     return report;
 }
