@@ -372,11 +372,15 @@ void DemStep::add_wall_forces(ParticleSet& set, const Table& table, double dt) {
             const Vec3 f = normal_law.normal_force * normal + ft;
             set.force[i] += f;
             set.torque[i] += -set.radius[i] * normal.cross(ft);
-            if (p.mu_roll > 0.0 && dt > 0.0)
-                set.torque[i] += rolling_torque(set.omega[i], p.mu_roll, set.radius[i],
-                                                normal_law.normal_force, set.inertia[i], dt);
             on_wall -= f;
             moment += contact.point.cross(-f);
+            if (p.mu_roll > 0.0 && dt > 0.0) {
+                // a pure couple on the particle; the wall takes its reaction
+                const Vec3 roll = rolling_torque(set.omega[i], p.mu_roll, set.radius[i],
+                                                 normal_law.normal_force, set.inertia[i], dt);
+                set.torque[i] += roll;
+                moment -= roll;
+            }
             if (next.count < particles::WallHistory::capacity) {
                 next.feature[next.count] = contact.feature;
                 next.spring[next.count] = spring;
