@@ -73,8 +73,12 @@ CargoSide open_cargo_side(const scenario::Scenario& s, const scenario::CouplingC
         side.properties = side.model->properties();
         return side;
     }
-    auto settled = make_settled_cargo(s, quiet);
-    write_settled_state(s, settled, dir);
+    // a rigid cargo is the twin of the particle cargo its table describes: settle (or take from
+    // the cache) exactly that one
+    scenario::Scenario particles = s;
+    particles.cargo.model = s.cargo.settles_as;
+    auto settled = make_settled_cargo(particles, quiet);
+    write_settled_state(particles, settled, dir);
     if (settled.liquid) {
         auto liquid = std::make_unique<cosim::LiquidCargoModel>(std::move(settled.liquid));
         side.properties = liquid->properties();

@@ -50,7 +50,7 @@ std::string tank_text(const TankConfig& t) {
 std::string liquid_text(const Scenario& scenario) {
     const CargoConfig& c = scenario.cargo;
     const LiquidConfig& l = c.liquid;
-    std::string s = "liquid (SPH)";
+    std::string s = c.model == CargoModelKind::rigid ? "rigid (settled from liquid SPH)" : "liquid (SPH)";
     s += c.fill_fraction ? fmt::format(", fill fraction {}", *c.fill_fraction)
                          : fmt::format(", mass {} kg", *c.mass);
     s += fmt::format(", spacing {} m, density {} kg/m^3", l.spacing, l.density);
@@ -72,7 +72,7 @@ std::string liquid_text(const Scenario& scenario) {
 
 std::string cargo_text(const Scenario& scenario) {
     const CargoConfig& c = scenario.cargo;
-    if (c.model == CargoModelKind::liquid) return liquid_text(scenario);
+    if (c.settles_as == CargoModelKind::liquid) return liquid_text(scenario);
     const GranularConfig& g = c.granular;
     std::string s = c.model == CargoModelKind::rigid ? "rigid (settled from granular)" : "granular";
     s += c.fill_fraction ? fmt::format(", fill fraction {}", *c.fill_fraction)
@@ -118,7 +118,7 @@ std::string motion_text(const MotionConfig& m) {
 double estimated_particle_count(const Scenario& scenario) {
     const CargoConfig& c = scenario.cargo;
     const TankConfig& t = scenario.tank;
-    const bool liquid = c.model == CargoModelKind::liquid;
+    const bool liquid = c.settles_as == CargoModelKind::liquid;
     const double r = c.granular.radius;
     const double dx = c.liquid.spacing;
     // a liquid particle holds the volume dx^3 at the full packing of a cubic lattice

@@ -277,7 +277,7 @@ LiquidConfig read_liquid(TableReader r, double smallest_dimension) {
 CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
     static const std::vector<KindKeys> models = {
         {"granular", {"jitter", "granular"}},
-        {"rigid", {"jitter", "granular"}},
+        {"rigid", {"jitter", "granular", "liquid"}},
         {"liquid", {"liquid"}},
     };
     CargoConfig cargo;
@@ -286,6 +286,7 @@ CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
     cargo.model = model == "rigid"    ? CargoModelKind::rigid
                   : model == "liquid" ? CargoModelKind::liquid
                                       : CargoModelKind::granular;
+    cargo.settles_as = cargo.model == CargoModelKind::liquid ? CargoModelKind::liquid : CargoModelKind::granular;
 
     // exactly one of fill fraction and mass sets the amount
     cargo.fill_fraction = r.optional_number("fill_fraction", {0.0, 1.0, true, false, ""});
@@ -298,7 +299,13 @@ CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
             "> 0 [kg]), found neither");
 
     cargo.checkpoint = r.optional_path("checkpoint");
-    if (cargo.model == CargoModelKind::liquid) {
+    // a rigid cargo is the rigid twin of a settled granular or liquid one: its table says which
+    if (cargo.model == CargoModelKind::rigid && r.has("liquid")) {
+        if (r.has("granular"))
+            r.fail("liquid", "one of [cargo.granular] and [cargo.liquid] for model = \"rigid\"", "both");
+        cargo.settles_as = CargoModelKind::liquid;
+    }
+    if (cargo.model == CargoModelKind::liquid || cargo.settles_as == CargoModelKind::liquid) {
         cargo.liquid = read_liquid(
             required_table(r, "liquid", "particle spacing, speed of sound and the SPH terms"),
             smallest_tank_dimension(tank));

@@ -84,8 +84,11 @@ struct CargoConfig {
     std::optional<double> mass;           ///< total cargo mass [kg] (alternative to fill_fraction)
     double jitter = 0.02;                 ///< lattice jitter as a fraction of the radius [-]
     std::optional<std::filesystem::path> checkpoint;  ///< start from this settled state
-    GranularConfig granular;  ///< model granular or rigid
-    LiquidConfig liquid;      ///< model liquid
+    GranularConfig granular;  ///< model granular (or rigid, settled as granular)
+    LiquidConfig liquid;      ///< model liquid (or rigid, settled as liquid)
+    /// The particle model whose settled state defines the cargo: the model itself, or for a
+    /// rigid cargo the table given ([cargo.granular] or [cargo.liquid]).
+    CargoModelKind settles_as = CargoModelKind::granular;
 };
 
 struct SettlingConfig {

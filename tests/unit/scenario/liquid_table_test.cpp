@@ -140,3 +140,27 @@ TEST(LiquidTable, MistakesNameFileLineKeyAndExpectation) {
 
 }  // namespace
 }  // namespace cargodyn::scenario
+
+namespace cargodyn::scenario {
+namespace {
+
+// model = "rigid" takes the rigid twin of the particle cargo its table describes.
+TEST(LiquidTable, RigidCargoSettlesAsTheParticleModelOfItsTable) {
+    Scenario s;
+    ASSERT_EQ(load_error(edited("model = \"liquid\"", "model = \"rigid\""), &s), "");
+    EXPECT_EQ(s.cargo.model, CargoModelKind::rigid);
+    EXPECT_EQ(s.cargo.settles_as, CargoModelKind::liquid);
+    EXPECT_DOUBLE_EQ(s.cargo.liquid.spacing, 0.01);
+
+    ASSERT_EQ(load_error(liquid_text, &s), "");
+    EXPECT_EQ(s.cargo.settles_as, CargoModelKind::liquid);
+
+    const std::string both = load_error(
+        edited("model = \"liquid\"", "model = \"rigid\"") +
+        "\n[cargo.granular]\nradius = 0.005\ndensity = 2500.0\nlaw = \"hertz_mindlin\"\nyoung_modulus = 5e6\n");
+    EXPECT_NE(both.find("cargo.liquid"), std::string::npos) << both;
+    EXPECT_NE(both.find("one of [cargo.granular] and [cargo.liquid]"), std::string::npos) << both;
+}
+
+}  // namespace
+}  // namespace cargodyn::scenario
