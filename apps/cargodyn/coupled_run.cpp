@@ -1,14 +1,16 @@
+// A coupled run: the truck with its cargo through the co-simulation coupler (docs/cosim.md), the
+// cargo in process or behind `cargodyn serve`; and the serve command itself.
 #include "coupled_run.hpp"
 
 #include "cargo_run.hpp"
 #include "liquid_run.hpp"
+#include "cargodyn/core/error.hpp"
 #include "cargodyn/core/progress.hpp"
 #include "cargodyn/cosim/coupler.hpp"
 #include "cargodyn/cosim/liquid_cargo_model.hpp"
 #include "cargodyn/cosim/particle_cargo_model.hpp"
 #include "cargodyn/cosim/tcp_client.hpp"
 #include "cargodyn/cosim/tcp_server.hpp"
-#include "cargodyn/core/error.hpp"
 #include "cargodyn/io/csv_writer.hpp"
 #include "cargodyn/io/json_writer.hpp"
 #include "cargodyn/io/vtk_writer.hpp"
@@ -45,10 +47,6 @@ void write_exchanges(const std::vector<cosim::ExchangeRecord>& records, const st
     }
     csv.flush();
 }
-
-}  // namespace
-
-namespace {
 
 /// The cargo side of a coupled run: the particle model here, or the TCP client to `cargodyn serve`.
 struct CargoSide {
