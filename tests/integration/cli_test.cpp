@@ -90,6 +90,45 @@ TEST_F(Cli, RunWritesEveryResult) {
     EXPECT_NE(text.str().find("\"from_checkpoint\": true"), std::string::npos) << text.str();
 }
 
+// A liquid cargo through the same commands: settle, run under a prescribed motion, every result
+// including the free-surface meshes (OpenVDB), and a second run from the settled-state cache.
+TEST_F(Cli, LiquidRunWritesEveryResult) {
+    const auto file = write("liquid.toml", R"([run]
+name = "tiny_liquid"
+duration = 0.05
+[tank]
+shape = "box"
+length = 0.2
+width = 0.06
+height = 0.12
+[cargo]
+model = "liquid"
+fill_fraction = 0.5
+[cargo.liquid]
+spacing = 0.01
+speed_of_sound = 10.0
+[settling]
+max_time = 0.1
+[motion]
+kind = "constant_acceleration"
+acceleration = [-2.0, 0.0, 0.0]
+[output]
+frames_per_second = 40.0
+samples_per_second = 500.0
+figures = false
+)");
+    const auto out = dir_ / "out";
+    const Result r = run_cli("run -q " + file.string() + " -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* name : {"timeseries.csv", "summary.json", "settle.json", "tank.vtp", "particles.pvd",
+                             "particles/frame_00000.vtp", "surface.pvd", "surface/surface_00000.vtp"})
+        EXPECT_TRUE(fs::exists(out / name)) << name;
+    const Result again = run_cli("run -q " + file.string() + " -o " + (dir_ / "again").string());
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    EXPECT_NE(testing_support::read_file(dir_ / "again" / "settle.json").find("\"from_cache\": true"),
+              std::string::npos);
+}
+
 TEST_F(Cli, CheckValidatesWithoutRunning) {
     const auto file = write("tiny.toml", scenario());
     const Result r = run_cli("check " + file.string());
