@@ -184,21 +184,47 @@ std::filesystem::path settled_cache_file(const Scenario& s) {
 
 namespace {
 
+/// The settled state to start from: the scenario's checkpoint, else the cache file when it was
+/// made from exactly this tank, cargo and settling (`cached_fingerprint` reads it), else none.
+template <class ReadFingerprint>
+std::optional<std::filesystem::path> settled_source(const Scenario& s, const std::filesystem::path& cache,
+                                                    ReadFingerprint&& cached_fingerprint, bool& from_cache) {
+    std::optional<std::filesystem::path> source = s.cargo.checkpoint;
+    if (!source && std::filesystem::exists(cache)) {
+        try {
+            if (cached_fingerprint() == fingerprint(s)) source = cache;
+        } catch (const IoError&) {
+        }
+        from_cache = source.has_value();
+    }
+    return source;
+}
+
+/// Cache a freshly settled state (`write` writes it) and warn when settling did not converge.
+template <class Write>
+void finish_settling(const std::filesystem::path& cache, Write&& write, const cargo::SettlingResult& settling,
+                     const cargo::SettlingParams& params, bool quiet) {
+    try {
+        std::filesystem::create_directories(cache.parent_path());
+        write();
+    } catch (const std::exception&) {
+        // the cache is an optimisation; a read-only home must not fail the run
+    }
+    if (!settling.converged && !quiet)
+        fmt::print(stderr,
+                   "cargodyn: warning: settling reached max_time = {} s before the kinetic "
+                   "energy rate fell below {} (now {:.3g}); the state is used as it is\n",
+                   params.max_time, params.energy_rate_threshold, settling.energy_rate);
+}
+
 /// The liquid counterpart of make_settled_cargo: checkpoint, cache, or fill and settle.
 SettledCargo make_settled_liquid(const Scenario& s, bool quiet) {
     const auto tank = make_tank(s);
     const auto config = make_sph_config(s.cargo.liquid);
     SettledCargo out;
     const auto cache = settled_cache_file(s);
-    std::optional<std::filesystem::path> source = s.cargo.checkpoint;
-    if (!source && std::filesystem::exists(cache)) {
-        // a cached state counts only if it was made from exactly this tank, liquid and settling
-        try {
-            if (io::read_liquid_checkpoint(cache).fingerprint == fingerprint(s)) source = cache;
-        } catch (const IoError&) {
-        }
-        out.from_cache = source.has_value();
-    }
+    const auto source = settled_source(
+        s, cache, [&] { return io::read_liquid_checkpoint(cache).fingerprint; }, out.from_cache);
     if (source) {
         auto checkpoint = io::read_liquid_checkpoint(*source);
         out.liquid = std::make_unique<cargo::LiquidCargo>(tank, std::move(checkpoint.state), config);
@@ -214,17 +240,8 @@ SettledCargo make_settled_liquid(const Scenario& s, bool quiet) {
                       params.max_time, quiet);
     out.settling = cargo::settle(*out.liquid, params, [&](double t) { progress.update(t); });
     progress.finish();
-    try {
-        std::filesystem::create_directories(cache.parent_path());
-        io::write_liquid_checkpoint(cache, *out.liquid, fingerprint(s));
-    } catch (const std::exception&) {
-        // the cache is an optimisation; a read-only home must not fail the run
-    }
-    if (!out.settling.converged && !quiet)
-        fmt::print(stderr,
-                   "cargodyn: warning: settling reached max_time = {} s before the kinetic "
-                   "energy rate fell below {} (now {:.3g}); the state is used as it is\n",
-                   params.max_time, params.energy_rate_threshold, out.settling.energy_rate);
+    finish_settling(
+        cache, [&] { io::write_liquid_checkpoint(cache, *out.liquid, fingerprint(s)); }, out.settling, params, quiet);
     return out;
 }
 
@@ -237,16 +254,13 @@ SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
     const double dt = time_step(s);
     SettledCargo out;
     const auto cache = settled_cache_file(s);
-    std::optional<std::filesystem::path> source = s.cargo.checkpoint;
-    if (!source && std::filesystem::exists(cache)) {
-        // a cached state counts only if it was made from exactly this tank, cargo and settling
-        std::ifstream in(cache, std::ios::binary);
-        try {
-            if (io::read_checkpoint(in, cache.string()).fingerprint == fingerprint(s)) source = cache;
-        } catch (const IoError&) {
-        }
-        out.from_cache = source.has_value();
-    }
+    const auto source = settled_source(
+        s, cache,
+        [&] {
+            std::ifstream in(cache, std::ios::binary);
+            return io::read_checkpoint(in, cache.string()).fingerprint;
+        },
+        out.from_cache);
     if (source) {
         auto checkpoint = io::read_checkpoint(*source);
         auto set = checkpoint.particles;
@@ -264,17 +278,8 @@ SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
                       params.max_time, quiet);
     out.settling = cargo::settle(*out.cargo, params, [&](double t) { progress.update(t); });
     progress.finish();
-    try {
-        std::filesystem::create_directories(cache.parent_path());
-        io::write_checkpoint(cache, *out.cargo, fingerprint(s));
-    } catch (const std::exception&) {
-        // the cache is an optimisation; a read-only home must not fail the run
-    }
-    if (!out.settling.converged && !quiet)
-        fmt::print(stderr,
-                   "cargodyn: warning: settling reached max_time = {} s before the kinetic "
-                   "energy rate fell below {} (now {:.3g}); the state is used as it is\n",
-                   params.max_time, params.energy_rate_threshold, out.settling.energy_rate);
+    finish_settling(
+        cache, [&] { io::write_checkpoint(cache, *out.cargo, fingerprint(s)); }, out.settling, params, quiet);
     return out;
 }
 

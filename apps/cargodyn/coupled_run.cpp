@@ -218,28 +218,21 @@ void serve_cargo(const scenario::Scenario& s, const ServeOptions& options) {
         throw ScenarioError(fmt::format("{}: [cargo] model: expected a particle cargo to serve, found \"rigid\"",
                                         s.file.string()));
     auto settled = make_settled_cargo(s, options.quiet);
-    if (settled.liquid) {  // the liquid steps adaptively: no fixed time step in the handshake
-        const cosim::LiquidCargoModel settled_liquid(std::move(settled.liquid));
-        cosim::ServerOptions o;
-        o.address = options.address;
-        o.port = static_cast<std::uint16_t>(options.port);
-        o.token = options.token.empty() ? coupling.token : options.token;
-        o.exchange_interval = options.accept_client_interval ? 0.0 : coupling.exchange_interval;
-        o.max_sessions = options.max_sessions;
-        o.quiet = options.quiet;
-        cosim::serve(o, [&] { return std::unique_ptr<cosim::CargoModel>(settled_liquid.clone()); });
-        return;
-    }
-    const cosim::ParticleCargoModel settled_model(std::move(settled.cargo));
     cosim::ServerOptions o;
     o.address = options.address;
     o.port = static_cast<std::uint16_t>(options.port);
     o.token = options.token.empty() ? coupling.token : options.token;
     o.exchange_interval = options.accept_client_interval ? 0.0 : coupling.exchange_interval;
-    o.cargo_time_step = settled_model.cargo().time_step();
     o.max_sessions = options.max_sessions;
     o.quiet = options.quiet;
     // every session starts from the settled state, whatever the previous one did
+    if (settled.liquid) {  // the liquid steps adaptively: no fixed time step in the handshake
+        const cosim::LiquidCargoModel settled_liquid(std::move(settled.liquid));
+        cosim::serve(o, [&] { return std::unique_ptr<cosim::CargoModel>(settled_liquid.clone()); });
+        return;
+    }
+    const cosim::ParticleCargoModel settled_model(std::move(settled.cargo));
+    o.cargo_time_step = settled_model.cargo().time_step();
     cosim::serve(o, [&] { return std::unique_ptr<cosim::CargoModel>(settled_model.clone()); });
 }
 
