@@ -15,10 +15,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <random>
+#include <string>
 
 namespace {
 
 using namespace cargodyn;
+
+bool staged_from_env() {
+    const char* v = std::getenv("CARGODYN_BENCH_STAGED");
+    return v && std::string(v) == "1";
+}
 
 dem::DemConfig bench_config() {
     dem::Material m;
@@ -31,6 +37,7 @@ dem::DemConfig bench_config() {
     c.materials = {m};
     c.law = "hertz_mindlin";
     c.skin = 0.002;  // as LIGGGHTS "neighbor 0.002 bin"
+    c.staged = staged_from_env();  // the stage-by-stage reference step, for A/B runs
     return c;
 }
 
@@ -84,7 +91,9 @@ void settled_bed_benchmark(benchmark::State& state) {
     const int threads = static_cast<int>(state.range(1));
     const int layers = particles_k == 20 ? 6 : 31;
     const int settle_steps = particles_k == 20 ? 10000 : 14000;
-    const int steps = particles_k == 20 ? 2000 : 600;
+    // CARGODYN_BENCH_STEPS: shorter runs for many interleaved A/B samples
+    const char* steps_env = std::getenv("CARGODYN_BENCH_STEPS");
+    const int steps = steps_env ? std::atoi(steps_env) : particles_k == 20 ? 2000 : 600;
     omp_set_num_threads(threads);
     auto bed = settled_bed(layers, settle_steps);
     const auto rest = [](double) { return TankMotion{}; };

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <omp.h>
 
 namespace cargodyn::dem {
 
@@ -17,14 +18,24 @@ using particles::ParticleSet;
 
 const char* stage_name(Stage stage) {
     switch (stage) {
-        case Stage::integrate_first_half: return "integrate_first_half";
-        case Stage::update_neighbors: return "update_neighbors";
-        case Stage::pair_forces: return "pair_forces";
-        case Stage::wall_forces: return "wall_forces";
-        case Stage::body_forces: return "body_forces";
-        case Stage::integrate_second_half: return "integrate_second_half";
-        case Stage::check: return "check";
-        case Stage::count: break;
+        case Stage::integrate_first_half:
+            return "integrate_first_half";
+        case Stage::update_neighbors:
+            return "update_neighbors";
+        case Stage::pair_forces:
+            return "pair_forces";
+        case Stage::wall_forces:
+            return "wall_forces";
+        case Stage::body_forces:
+            return "body_forces";
+        case Stage::integrate_second_half:
+            return "integrate_second_half";
+        case Stage::check:
+            return "check";
+        case Stage::per_particle_pass:
+            return "per_particle_pass";
+        case Stage::count:
+            break;
     }
     return "?";
 }
@@ -50,14 +61,14 @@ double skin_of(const DemConfig& c, double rmax) { return c.skin > 0.0 ? c.skin :
 
 /// Times a stage into its slot on destruction.
 class StageTimer {
-public:
+  public:
     StageTimer(std::array<double, static_cast<int>(Stage::count)>& slots, Stage s)
         : slot_(slots[static_cast<int>(s)]), start_(std::chrono::steady_clock::now()) {}
     ~StageTimer() {
         slot_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     }
 
-private:
+  private:
     double& slot_;
     std::chrono::steady_clock::time_point start_;
 };
@@ -81,6 +92,19 @@ void DemStep::prime(ParticleSet& set, const FrameLoads& loads, double damping_ra
 }
 
 void DemStep::step(ParticleSet& set, const FrameLoads& loads, double dt, double damping_rate) {
+    if (config_.staged)
+        staged_step(set, loads, dt, damping_rate);
+    else
+        fused_step(set, loads, dt, damping_rate);
+}
+
+DemStep::BodyLoad DemStep::body_load_of(const FrameLoads& loads, double damping_rate) {
+    return {loads.gravity_tank - loads.acceleration_tank, loads.angular_velocity_tank,
+            loads.angular_acceleration_tank, damping_rate};
+}
+
+void DemStep::staged_step(ParticleSet& set, const FrameLoads& loads, double dt,
+                          double damping_rate) {
     {
         StageTimer t(stage_seconds_, Stage::integrate_first_half);
         integrate_first_half(set, dt);
@@ -98,8 +122,18 @@ void DemStep::step(ParticleSet& set, const FrameLoads& loads, double dt, double 
     check(set, Stage::integrate_second_half);
 }
 
-void DemStep::compute_forces(ParticleSet& set, const FrameLoads& loads, double dt,
-                             double damping_rate) {
+void DemStep::fused_step(ParticleSet& set, const FrameLoads& loads, double dt,
+                         double damping_rate) {
+    bool moved = false;
+    {
+        StageTimer t(stage_seconds_, Stage::integrate_first_half);
+        moved = kick_drift_and_test(set, dt);
+    }
+    if (moved) {
+        StageTimer t(stage_seconds_, Stage::update_neighbors);
+        reorder_and_rebuild(set);
+    }
+    const BodyLoad load = body_load_of(loads, damping_rate);
     std::visit(
         [&](const auto& table) {
             using Law = typename LawOf<std::decay_t<decltype(table)>>::type;
@@ -109,6 +143,30 @@ void DemStep::compute_forces(ParticleSet& set, const FrameLoads& loads, double d
                     add_pair_forces<Law, true>(set, table, dt);
                 else
                     add_pair_forces<Law, false>(set, table, dt);
+            }
+            StageTimer t(stage_seconds_, Stage::per_particle_pass);
+            if (has_rolling_)
+                per_particle_pass<Law, true>(set, table, load, dt);
+            else
+                per_particle_pass<Law, false>(set, table, load, dt);
+        },
+        law_);
+}
+
+void DemStep::compute_forces(ParticleSet& set, const FrameLoads& loads, double dt,
+                             double damping_rate) {
+    std::visit(
+        [&](const auto& table) {
+            using Law = typename LawOf<std::decay_t<decltype(table)>>::type;
+            {
+                StageTimer t(stage_seconds_, Stage::pair_forces);
+                if (has_rolling_) {
+                    add_pair_forces<Law, true>(set, table, dt);
+                    gather_pair_forces<true>(set);
+                } else {
+                    add_pair_forces<Law, false>(set, table, dt);
+                    gather_pair_forces<false>(set);
+                }
             }
             StageTimer t(stage_seconds_, Stage::wall_forces);
             add_wall_forces<Law>(set, table, dt);
@@ -137,8 +195,31 @@ void DemStep::integrate_first_half(ParticleSet& set, double dt) {
     }
 }
 
+bool DemStep::kick_drift_and_test(ParticleSet& set, double dt) {
+    const std::size_t n = set.size();
+    if (!grid_.built_for(n)) {
+        integrate_first_half(set, dt);
+        return true;
+    }
+    bool moved = false;
+#pragma omp parallel reduction(|| : moved)
+    {
+        const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
+        for (std::size_t i = first; i < last; ++i) {
+            set.v[i] += (0.5 * dt / set.mass[i]) * set.force[i];
+            set.omega[i] += (0.5 * dt / set.inertia[i]) * set.torque[i];
+            set.x[i] += dt * set.v[i];
+            if (grid_.moved_too_far(i, set.x[i])) moved = true;
+        }
+    }
+    return moved;
+}
+
 void DemStep::update_neighbors(ParticleSet& set) {
-    if (!grid_.needs_rebuild(set.x)) return;
+    if (grid_.needs_rebuild(set.x)) reorder_and_rebuild(set);
+}
+
+void DemStep::reorder_and_rebuild(ParticleSet& set) {
     // keep the springs by particle identity across the re-sort and rebuild
     const auto history = pair_history(set);
     const auto order = grid_.cell_order(set.x);
@@ -165,6 +246,7 @@ void DemStep::rebuild_list(const ParticleSet& set, std::span<const Vec3> x,
         near_wall_[i] = walls_.find_contacts(x[i], set.radius[i] + grid_.skin(), c, 8) > 0;
     }
     build_wall_candidates(set, x);
+    estimate_work(set.size());
 
     std::vector<std::uint32_t> index_of_id(set.size());
     for (std::uint32_t i = 0; i < set.size(); ++i) index_of_id[set.id[i]] = i;
@@ -183,8 +265,12 @@ void DemStep::rebuild_list(const ParticleSet& set, std::span<const Vec3> x,
 
 void DemStep::build_wall_candidates(const ParticleSet& set, std::span<const Vec3> x) {
     near_wall_list_.clear();
+    wall_index_.assign(set.size(), far_from_walls);
     for (std::uint32_t i = 0; i < set.size(); ++i)
-        if (near_wall_[i]) near_wall_list_.push_back(i);
+        if (near_wall_[i]) {
+            wall_index_[i] = static_cast<std::uint32_t>(near_wall_list_.size());
+            near_wall_list_.push_back(i);
+        }
     clear_far_wall_history_ = true;
     wall_force_.assign(set.size(), Vec3::Zero());
     wall_moment_.assign(set.size(), Vec3::Zero());
@@ -209,6 +295,34 @@ void DemStep::build_wall_candidates(const ParticleSet& set, std::span<const Vec3
         walls_.near_triangles(x[i], set.radius[i] + grid_.skin(), wall_candidates_.data() + first,
                               static_cast<int>(wall_candidate_start_[k + 1] - first));
     }
+}
+
+void DemStep::estimate_work(std::size_t n) {
+    // per particle: its own share of the pass, its pair slots (the law), the slots it gathers
+    // and its wall triangles, weighted by rough costs measured in the profile
+    const auto offsets = grid_.offsets();
+    const auto reverse_offsets = grid_.reverse_offsets();
+    work_prefix_.assign(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        double w = 2.0 + (offsets[i + 1] - offsets[i]) +
+                   0.5 * (reverse_offsets[i + 1] - reverse_offsets[i]);
+        if (const std::uint32_t k = wall_index_[i]; k != far_from_walls)
+            w += 2.0 + 2.0 * (wall_candidate_start_[k + 1] - wall_candidate_start_[k]);
+        work_prefix_[i + 1] = work_prefix_[i] + w;
+    }
+}
+
+std::pair<std::size_t, std::size_t> DemStep::block_of(int t, int threads, std::size_t n) const {
+    if (work_prefix_.size() != n + 1) return {n * t / threads, n * (t + 1) / threads};
+    const double total = work_prefix_.back();
+    const auto bound = [&](int k) -> std::size_t {
+        if (k == 0) return 0;
+        if (k == threads) return n;
+        const auto it =
+            std::lower_bound(work_prefix_.begin(), work_prefix_.end(), total * k / threads);
+        return static_cast<std::size_t>(it - work_prefix_.begin());
+    };
+    return {bound(t), bound(t + 1)};
 }
 
 std::vector<PairHistoryEntry> DemStep::pair_history(const ParticleSet& set) const {
@@ -236,7 +350,6 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
     const std::size_t n = set.size();
     const auto offsets = grid_.offsets();
     const auto partner = grid_.partner();
-    const auto reverse_offsets = grid_.reverse_offsets();
     const auto reverse_position = grid_.reverse_position();
     const Vec3* x = set.x.data();
     const Vec3* v = set.v.data();
@@ -253,79 +366,150 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
     overlap_.resize(n);
 
     // one evaluation of the law per pair slot: the owner sums its share at once, the partner's
-    // share is stored in transpose order (reverse_position) for the gather below
-#pragma omp parallel for schedule(dynamic, 128) reduction(+ : contacts)
-    for (std::size_t i = 0; i < n; ++i) {
-        double largest = 0.0;
-        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-        for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s) {
-            const std::uint32_t j = partner[s];
-            const std::uint32_t k = reverse_position[s];
-            const Vec3 d = x[i] - x[j];
-            const double range = radius[i] + radius[j];
-            const double dist2 = d.squaredNorm();
-            if (dist2 >= range * range) {
-                touching[k] = 0;
-                if (spring[s] != Vec3::Zero()) spring[s].setZero();
-                continue;
-            }
-            ++contacts;
-            const double dist = std::sqrt(dist2);
-            const Vec3 normal = d / dist;  // from j towards i
-            const double overlap = range - dist;
-            largest = std::max(largest, overlap);
-            const double r_eff = radius[i] * radius[j] / range;
-            const double m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
-            const auto& p = table(material[i], material[j]);
+    // share is stored in transpose order (reverse_position) for gather_partner_share, which then
+    // reads it in sequence (measured faster than storing by slot: docs/benchmarks.md)
+#pragma omp parallel reduction(+ : contacts)
+    {
+        const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
+        for (std::size_t i = first; i < last; ++i) {
+            double largest = 0.0;
+            Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+            for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s) {
+                const std::uint32_t j = partner[s];
+                const std::uint32_t k = reverse_position[s];
+                const Vec3 d = x[i] - x[j];
+                const double range = radius[i] + radius[j];
+                const double dist2 = d.squaredNorm();
+                if (dist2 >= range * range) {
+                    touching[k] = 0;
+                    if (spring[s] != Vec3::Zero()) spring[s].setZero();
+                    continue;
+                }
+                ++contacts;
+                const double dist = std::sqrt(dist2);
+                const Vec3 normal = d / dist;  // from j towards i
+                const double overlap = range - dist;
+                largest = std::max(largest, overlap);
+                const double r_eff = radius[i] * radius[j] / range;
+                const double m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
+                const auto& p = table(material[i], material[j]);
 
-            // relative velocity of i's contact point against j's
-            const Vec3 v_rel = v[i] - v[j] - (radius[i] * w[i] + radius[j] * w[j]).cross(normal);
-            const double vn = v_rel.dot(normal);
-            const Vec3 vt = v_rel - vn * normal;
-            const auto normal_law = Law::evaluate(p, overlap, r_eff, m_eff, vn);
-            const Vec3 ft = tangential_force(spring[s], normal, vt, normal_law.kt, normal_law.ct,
-                                             p.mu, normal_law.normal_force, dt);
-            const PairResult result{normal_law.normal_force * normal + ft, -normal.cross(ft)};
-            f += result.force;
-            t += radius[i] * result.arm_torque;
-            pair[k] = result;
-            touching[k] = 1;
-            if constexpr (rolling) {
-                const double i_eff = inertia[i] * inertia[j] / (inertia[i] + inertia[j]);
-                const Vec3 torque = dt > 0.0 ? rolling_torque(w[i] - w[j], p.mu_roll, r_eff,
-                                                              normal_law.normal_force, i_eff, dt)
-                                             : Vec3::Zero();
-                t += torque;
-                roll[k] = torque;
+                // relative velocity of i's contact point against j's
+                const Vec3 v_rel =
+                    v[i] - v[j] - (radius[i] * w[i] + radius[j] * w[j]).cross(normal);
+                const double vn = v_rel.dot(normal);
+                const Vec3 vt = v_rel - vn * normal;
+                const auto normal_law = Law::evaluate(p, overlap, r_eff, m_eff, vn);
+                const Vec3 ft = tangential_force(spring[s], normal, vt, normal_law.kt,
+                                                 normal_law.ct, p.mu, normal_law.normal_force, dt);
+                const PairResult result{normal_law.normal_force * normal + ft, -normal.cross(ft)};
+                f += result.force;
+                t += radius[i] * result.arm_torque;
+                pair[k] = result;
+                touching[k] = 1;
+                if constexpr (rolling) {
+                    const double i_eff = inertia[i] * inertia[j] / (inertia[i] + inertia[j]);
+                    const Vec3 torque = dt > 0.0
+                                            ? rolling_torque(w[i] - w[j], p.mu_roll, r_eff,
+                                                             normal_law.normal_force, i_eff, dt)
+                                            : Vec3::Zero();
+                    t += torque;
+                    roll[k] = torque;
+                }
             }
+            overlap_[i] = largest;
+            set.force[i] = f;
+            set.torque[i] = t;
         }
-        overlap_[i] = largest;
-        set.force[i] = f;
-        set.torque[i] = t;
     }
     contacts_ = contacts;
+}
 
-    // gather the partner's share, -F, in a fixed order; the torque of the tangential force is
+template <bool rolling>
+void DemStep::gather_partner_share(const ParticleSet& set, std::size_t i, Vec3& force,
+                                   Vec3& torque) const {
+    // the partner's share, -F, in a fixed order; the torque of the tangential force is
     // -(n x F_t) times the particle's own radius on both sides
+    const auto reverse_offsets = grid_.reverse_offsets();
+    for (std::uint32_t k = reverse_offsets[i]; k < reverse_offsets[i + 1]; ++k) {
+        if (!touching_[k]) continue;
+        force -= pair_[k].force;
+        torque += set.radius[i] * pair_[k].arm_torque;
+        if constexpr (rolling) torque -= pair_roll_[k];
+    }
+}
+
+template <bool rolling>
+void DemStep::gather_pair_forces(ParticleSet& set) {
+    const std::size_t n = set.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         Vec3 f = set.force[i], t = set.torque[i];
-        for (std::uint32_t k = reverse_offsets[i]; k < reverse_offsets[i + 1]; ++k) {
-            if (!touching[k]) continue;
-            f -= pair[k].force;
-            t += radius[i] * pair[k].arm_torque;
-            if constexpr (rolling) t -= roll[k];
-        }
+        gather_partner_share<rolling>(set, i, f, t);
         set.force[i] = f;
         set.torque[i] = t;
     }
 }
 
 template <class Law, class Table>
+void DemStep::wall_contacts(ParticleSet& set, const Table& table, std::uint32_t i, std::uint32_t k,
+                            double dt, Vec3& force, Vec3& torque) {
+    constexpr int max_contacts = 8;
+    geometry::WallContact contacts[max_contacts];
+    const std::span<const std::uint32_t> candidates(
+        wall_candidates_.data() + wall_candidate_start_[k],
+        wall_candidate_start_[k + 1] - wall_candidate_start_[k]);
+    const int found =
+        walls_.find_contacts(set.x[i], set.radius[i], candidates, contacts, max_contacts);
+    particles::WallHistory& old = set.wall_history[i];
+    particles::WallHistory next;
+    Vec3 on_wall = Vec3::Zero(), moment = Vec3::Zero();
+    const auto& p = table(set.material[i], table.wall());
+
+    for (int c = 0; c < found; ++c) {
+        const geometry::WallContact& contact = contacts[c];
+        if (contact.overlap <= 0.0) continue;
+        overlap_[i] = std::max(overlap_[i], contact.overlap);
+
+        // spring carried by the same feature last step, else a new contact
+        Vec3 spring = Vec3::Zero();
+        for (int h = 0; h < old.count; ++h)
+            if (old.feature[h] == contact.feature) spring = old.spring[h];
+
+        const Vec3& normal = contact.normal;  // from the wall towards the centre
+        const Vec3 v_rel = set.v[i] - set.radius[i] * set.omega[i].cross(normal);
+        const double vn = v_rel.dot(normal);
+        const Vec3 vt = v_rel - vn * normal;
+        const auto normal_law = Law::evaluate(p, contact.overlap, set.radius[i], set.mass[i], vn);
+        const Vec3 ft = tangential_force(spring, normal, vt, normal_law.kt, normal_law.ct, p.mu,
+                                         normal_law.normal_force, dt);
+        const Vec3 f = normal_law.normal_force * normal + ft;
+        force += f;
+        torque += -set.radius[i] * normal.cross(ft);
+        on_wall -= f;
+        moment += contact.point.cross(-f);
+        if (p.mu_roll > 0.0 && dt > 0.0) {
+            // a pure couple on the particle; the wall takes its reaction
+            const Vec3 roll = rolling_torque(set.omega[i], p.mu_roll, set.radius[i],
+                                             normal_law.normal_force, set.inertia[i], dt);
+            torque += roll;
+            moment -= roll;
+        }
+        if (next.count < particles::WallHistory::capacity) {
+            next.feature[next.count] = contact.feature;
+            next.spring[next.count] = spring;
+            ++next.count;
+        }
+    }
+    old = next;
+    wall_force_[i] = on_wall;
+    wall_moment_[i] = moment;
+}
+
+template <class Law, class Table>
 void DemStep::add_wall_forces(ParticleSet& set, const Table& table, double dt) {
     const std::size_t n = set.size();
     overlap_.resize(n);
-    const std::size_t wall = table.wall();
     const std::size_t m = near_wall_list_.size();
 
     // only particles near a wall at the last rebuild can touch one (build_wall_candidates); the
@@ -339,59 +523,17 @@ void DemStep::add_wall_forces(ParticleSet& set, const Table& table, double dt) {
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::size_t k = 0; k < m; ++k) {
         const std::uint32_t i = near_wall_list_[k];
-        constexpr int max_contacts = 8;
-        geometry::WallContact contacts[max_contacts];
-        const std::span<const std::uint32_t> candidates(
-            wall_candidates_.data() + wall_candidate_start_[k],
-            wall_candidate_start_[k + 1] - wall_candidate_start_[k]);
-        const int found =
-            walls_.find_contacts(set.x[i], set.radius[i], candidates, contacts, max_contacts);
-        particles::WallHistory& old = set.wall_history[i];
-        particles::WallHistory next;
-        Vec3 on_wall = Vec3::Zero(), moment = Vec3::Zero();
-        const auto& p = table(set.material[i], wall);
-
-        for (int c = 0; c < found; ++c) {
-            const geometry::WallContact& contact = contacts[c];
-            if (contact.overlap <= 0.0) continue;
-            overlap_[i] = std::max(overlap_[i], contact.overlap);
-
-            // spring carried by the same feature last step, else a new contact
-            Vec3 spring = Vec3::Zero();
-            for (int h = 0; h < old.count; ++h)
-                if (old.feature[h] == contact.feature) spring = old.spring[h];
-
-            const Vec3& normal = contact.normal;  // from the wall towards the centre
-            const Vec3 v_rel = set.v[i] - set.radius[i] * set.omega[i].cross(normal);
-            const double vn = v_rel.dot(normal);
-            const Vec3 vt = v_rel - vn * normal;
-            const auto normal_law =
-                Law::evaluate(p, contact.overlap, set.radius[i], set.mass[i], vn);
-            const Vec3 ft = tangential_force(spring, normal, vt, normal_law.kt, normal_law.ct,
-                                             p.mu, normal_law.normal_force, dt);
-            const Vec3 f = normal_law.normal_force * normal + ft;
-            set.force[i] += f;
-            set.torque[i] += -set.radius[i] * normal.cross(ft);
-            on_wall -= f;
-            moment += contact.point.cross(-f);
-            if (p.mu_roll > 0.0 && dt > 0.0) {
-                // a pure couple on the particle; the wall takes its reaction
-                const Vec3 roll = rolling_torque(set.omega[i], p.mu_roll, set.radius[i],
-                                                 normal_law.normal_force, set.inertia[i], dt);
-                set.torque[i] += roll;
-                moment -= roll;
-            }
-            if (next.count < particles::WallHistory::capacity) {
-                next.feature[next.count] = contact.feature;
-                next.spring[next.count] = spring;
-                ++next.count;
-            }
-        }
-        old = next;
-        wall_force_[i] = on_wall;
-        wall_moment_[i] = moment;
+        wall_contacts<Law>(set, table, i, static_cast<std::uint32_t>(k), dt, set.force[i],
+                           set.torque[i]);
     }
+    sum_wall_wrench();
+    double largest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest)
+    for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, overlap_[i]);
+    max_overlap_ = largest;
+}
 
+void DemStep::sum_wall_wrench() {
     // fixed-order sums: same bits for any thread count (the particles far from walls add zero)
     Wrench w;
     for (const std::uint32_t i : near_wall_list_) {
@@ -399,29 +541,66 @@ void DemStep::add_wall_forces(ParticleSet& set, const Table& table, double dt) {
         w.torque += wall_moment_[i];
     }
     wall_wrench_ = w;
-    double largest = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : largest)
-    for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, overlap_[i]);
-    max_overlap_ = largest;
+}
+
+void DemStep::body_load(const ParticleSet& set, std::size_t i, const BodyLoad& load, Vec3& force,
+                        Vec3& torque) {
+    // a_rel = f/m + R^T g - a_O - alpha x r - Omega x (Omega x r) - 2 Omega x v_rel
+    // and for the spin relative to the frame: d(omega)/dt = T/I - alpha - Omega x omega
+    const Vec3& omega = load.angular_velocity;
+    const Vec3& alpha = load.angular_acceleration;
+    const Vec3& r = set.x[i];
+    const Vec3 a = load.gravity - alpha.cross(r) - omega.cross(omega.cross(r)) -
+                   2.0 * omega.cross(set.v[i]) - load.damping_rate * set.v[i];
+    force += set.mass[i] * a;
+    torque +=
+        set.inertia[i] * (-alpha - omega.cross(set.omega[i]) - load.damping_rate * set.omega[i]);
 }
 
 void DemStep::add_body_forces(ParticleSet& set, const FrameLoads& loads, double damping_rate) {
     const std::size_t n = set.size();
-    const Vec3 g = loads.gravity_tank - loads.acceleration_tank;
-    const Vec3& omega = loads.angular_velocity_tank;
-    const Vec3& alpha = loads.angular_acceleration_tank;
-
-    // a_rel = f/m + R^T g - a_O - alpha x r - Omega x (Omega x r) - 2 Omega x v_rel
-    // and for the spin relative to the frame: d(omega)/dt = T/I - alpha - Omega x omega
+    const BodyLoad load = body_load_of(loads, damping_rate);
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec3& r = set.x[i];
-        const Vec3 a = g - alpha.cross(r) - omega.cross(omega.cross(r)) -
-                       2.0 * omega.cross(set.v[i]) - damping_rate * set.v[i];
-        set.force[i] += set.mass[i] * a;
-        set.torque[i] +=
-            set.inertia[i] * (-alpha - omega.cross(set.omega[i]) - damping_rate * set.omega[i]);
+    for (std::size_t i = 0; i < n; ++i) body_load(set, i, load, set.force[i], set.torque[i]);
+}
+
+template <class Law, bool rolling, class Table>
+void DemStep::per_particle_pass(ParticleSet& set, const Table& table, const BodyLoad& load,
+                                double dt) {
+    const std::size_t n = set.size();
+    const bool clear_far_history = clear_far_wall_history_;
+    double largest = 0.0;
+    std::size_t bad = n;
+    // the same operations in the same order as gather_pair_forces, add_wall_forces,
+    // add_body_forces, integrate_velocity_half and check, one particle at a time
+#pragma omp parallel reduction(max : largest) reduction(min : bad)
+    {
+        const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
+        for (std::size_t i = first; i < last; ++i) {
+            Vec3 f = set.force[i], t = set.torque[i];
+            gather_partner_share<rolling>(set, i, f, t);
+            if (const std::uint32_t k = wall_index_[i]; k != far_from_walls)
+                wall_contacts<Law>(set, table, static_cast<std::uint32_t>(i), k, dt, f, t);
+            else if (clear_far_history)
+                set.wall_history[i].count = 0;
+            body_load(set, i, load, f, t);
+            set.force[i] = f;
+            set.torque[i] = t;
+            set.v[i] += (0.5 * dt / set.mass[i]) * f;
+            set.omega[i] += (0.5 * dt / set.inertia[i]) * t;
+            largest = std::max(largest, overlap_[i]);
+            if (is_bad(set, i)) bad = std::min(bad, i);
+        }
     }
+    clear_far_wall_history_ = false;
+    max_overlap_ = largest;
+    sum_wall_wrench();
+    if (bad != n) throw_bad(set, bad, Stage::integrate_second_half);
+}
+
+bool DemStep::is_bad(const ParticleSet& set, std::size_t i) const {
+    return !set.x[i].allFinite() || !set.v[i].allFinite() || !set.omega[i].allFinite() ||
+           overlap_[i] > config_.max_overlap_fraction * set.radius[i];
 }
 
 void DemStep::check(const ParticleSet& set, Stage after) const {
@@ -429,10 +608,11 @@ void DemStep::check(const ParticleSet& set, Stage after) const {
     std::size_t bad = n;
 #pragma omp parallel for reduction(min : bad)
     for (std::size_t i = 0; i < n; ++i)
-        if (!set.x[i].allFinite() || !set.v[i].allFinite() || !set.omega[i].allFinite() ||
-            overlap_[i] > config_.max_overlap_fraction * set.radius[i])
-            bad = std::min(bad, i);
-    if (bad == n) return;
+        if (is_bad(set, i)) bad = std::min(bad, i);
+    if (bad != n) throw_bad(set, bad, after);
+}
+
+void DemStep::throw_bad(const ParticleSet& set, std::size_t bad, Stage after) const {
     const auto& x = set.x[bad];
     if (!set.x[bad].allFinite() || !set.v[bad].allFinite() || !set.omega[bad].allFinite())
         throw SimulationError(fmt::format(
@@ -457,9 +637,9 @@ double stable_time_step(const DemConfig& config, double min_radius, double safet
             const auto p = LinearSpringDashpot::make_pair(m, m);
             dt = std::min(dt, safety * LinearSpringDashpot::contact_time(p, 0.5 * mass));
         } else {
-            dt = std::min(dt, safety * HertzMindlin::rayleigh_time(min_radius, m.density,
-                                                                   m.young_modulus,
-                                                                   m.poisson_ratio));
+            dt =
+                std::min(dt, safety * HertzMindlin::rayleigh_time(
+                                          min_radius, m.density, m.young_modulus, m.poisson_ratio));
         }
     }
     return dt;

@@ -7,8 +7,11 @@
 // a second pass gathers per particle in sequence. This costs one extra pass but has no races and
 // a fixed summation order, so a run is bit-for-bit reproducible at a given thread count and (as
 // measured) across thread counts. The wall wrench is summed from per-particle contributions in
-// index order for the same reason. Wall queries use a per-particle list of the triangles within
-// radius + skin, made at each neighbour-list rebuild (the wall's Verlet list).
+// index order for the same reason. Everything after the pair forces is per particle, so the fused
+// step (the default) runs it as one pass: three parallel loops, and barriers, per step instead of
+// eight, and each particle's data read once while it is in cache (docs/benchmarks.md). Wall
+// queries use a per-particle list of the triangles within radius + skin, made at each
+// neighbour-list rebuild (the wall's Verlet list).
 #pragma once
 
 #include "cargodyn/core/rigid_motion.hpp"
@@ -34,6 +37,9 @@ enum class Stage {
     body_forces,
     integrate_second_half,
     check,
+    /// The fused step's per-particle pass: partner shares, walls, body forces, second half-kick
+    /// and check in one loop (DemConfig::staged = false).
+    per_particle_pass,
     count
 };
 const char* stage_name(Stage stage);
@@ -41,9 +47,13 @@ const char* stage_name(Stage stage);
 struct DemConfig {
     std::vector<Material> materials{Material{}};
     std::string law = HertzMindlin::keyword;  ///< a keyword of contact_law_keywords()
-    double skin = 0.0;                  ///< Verlet skin [m]; 0 = 0.4 x largest radius
-    double max_overlap_fraction = 0.5;  ///< stop when an overlap exceeds this x radius [-]
-    double domain_margin = 0.0;         ///< grid box beyond the mesh bounds [m]; 0 = 2 radii
+    double skin = 0.0;                        ///< Verlet skin [m]; 0 = 0.4 x largest radius
+    double max_overlap_fraction = 0.5;        ///< stop when an overlap exceeds this x radius [-]
+    double domain_margin = 0.0;               ///< grid box beyond the mesh bounds [m]; 0 = 2 radii
+    /// false: the fused step, three parallel loops per step (kick and drift with the list check,
+    /// pair forces, one per-particle pass). true: one parallel loop per stage, each timed — the
+    /// stage profile, and the reference the fused step is tested against bit for bit.
+    bool staged = false;
 };
 
 /// Tangential-spring history of one particle pair, by particle id (for checkpoints).
@@ -54,7 +64,7 @@ struct PairHistoryEntry {
 };
 
 class DemStep {
-public:
+  public:
     /// `mesh` is the tank in the tank frame (its origin is the wrench reference point).
     DemStep(const DemConfig& config, const geometry::TriangleMesh& mesh,
             const particles::ParticleSet& particles);
@@ -89,21 +99,69 @@ public:
     void restore(const particles::ParticleSet& set, std::span<const Vec3> positions_at_build,
                  const std::vector<PairHistoryEntry>& history);
 
-private:
+  private:
+    /// Gravity and the frame's inertial loads of one step, as body_load() uses them.
+    struct BodyLoad {
+        Vec3 gravity;           ///< R^T g - a_O [m/s^2, tank frame]
+        Vec3 angular_velocity;  ///< [rad/s, tank frame]
+        Vec3 angular_acceleration;
+        double damping_rate;  ///< [1/s]
+    };
+    static BodyLoad body_load_of(const FrameLoads& loads, double damping_rate);
+
+    // the two drivers of a step
+    void staged_step(particles::ParticleSet& set, const FrameLoads& loads, double dt,
+                     double damping_rate);
+    void fused_step(particles::ParticleSet& set, const FrameLoads& loads, double dt,
+                    double damping_rate);
+
+    // the stages, each one parallel loop (staged_step, prime)
     void compute_forces(particles::ParticleSet& set, const FrameLoads& loads, double dt,
                         double damping_rate);
     void integrate_velocity_half(particles::ParticleSet& set, double dt);
     void integrate_first_half(particles::ParticleSet& set, double dt);
     void update_neighbors(particles::ParticleSet& set);
-    void rebuild_list(const particles::ParticleSet& set, std::span<const Vec3> x,
-                      const std::vector<PairHistoryEntry>& history);
     template <class Law, bool rolling, class Table>
     void add_pair_forces(particles::ParticleSet& set, const Table& table, double dt);
-    void build_wall_candidates(const particles::ParticleSet& set, std::span<const Vec3> x);
+    template <bool rolling>
+    void gather_pair_forces(particles::ParticleSet& set);
     template <class Law, class Table>
     void add_wall_forces(particles::ParticleSet& set, const Table& table, double dt);
     void add_body_forces(particles::ParticleSet& set, const FrameLoads& loads, double damping_rate);
     void check(const particles::ParticleSet& set, Stage after) const;
+
+    // the fused step's loops
+    bool kick_drift_and_test(particles::ParticleSet& set, double dt);
+    template <class Law, bool rolling, class Table>
+    void per_particle_pass(particles::ParticleSet& set, const Table& table, const BodyLoad& load,
+                           double dt);
+
+    // what one particle does in a stage: the staged and the fused loops call the same code, so
+    // both give the same bits
+    template <bool rolling>
+    void gather_partner_share(const particles::ParticleSet& set, std::size_t i, Vec3& force,
+                              Vec3& torque) const;
+    template <class Law, class Table>
+    void wall_contacts(particles::ParticleSet& set, const Table& table, std::uint32_t i,
+                       std::uint32_t k, double dt, Vec3& force, Vec3& torque);
+    static void body_load(const particles::ParticleSet& set, std::size_t i, const BodyLoad& load,
+                          Vec3& force, Vec3& torque);
+    bool is_bad(const particles::ParticleSet& set, std::size_t i) const;
+    [[noreturn]] void throw_bad(const particles::ParticleSet& set, std::size_t i,
+                                Stage after) const;
+    void sum_wall_wrench();
+
+    /// The particles [first, last) of thread `t` of `threads` in the fused step: contiguous
+    /// blocks of about equal estimated work, the same in each of its loops, so that a particle's
+    /// data stays in one core's cache from loop to loop (docs/benchmarks.md).
+    std::pair<std::size_t, std::size_t> block_of(int t, int threads, std::size_t n) const;
+    void estimate_work(std::size_t n);
+
+    // neighbour lists
+    void reorder_and_rebuild(particles::ParticleSet& set);
+    void rebuild_list(const particles::ParticleSet& set, std::span<const Vec3> x,
+                      const std::vector<PairHistoryEntry>& history);
+    void build_wall_candidates(const particles::ParticleSet& set, std::span<const Vec3> x);
 
     DemConfig config_;
     ContactLawTable law_;
@@ -113,7 +171,7 @@ private:
     std::vector<Vec3> x_at_build_;
 
     // per pair slot of the half list, indexed by slot
-    std::vector<Vec3> spring_;       ///< tangential spring, owner's side [m]
+    std::vector<Vec3> spring_;  ///< tangential spring, owner's side [m]
     /// What the law gave for one slot, read back by the partner's gather.
     struct PairResult {
         Vec3 force = Vec3::Zero();       ///< on the owner [N]
@@ -123,19 +181,23 @@ private:
     // partner's gather reads them in sequence; valid where touching_ is set
     std::vector<PairResult> pair_;
     std::vector<std::uint8_t> touching_;  ///< the pair overlapped at the last force evaluation
-    std::vector<Vec3> pair_roll_;    ///< rolling torque on the owner [N m]; only with rolling
+    std::vector<Vec3> pair_roll_;         ///< rolling torque on the owner [N m]; only with rolling
 
     // per particle
-    std::vector<Vec3> wall_force_;   ///< force of the particle on the walls [N]
-    std::vector<Vec3> wall_moment_;  ///< its moment about the tank-frame origin [N m]
-    std::vector<double> overlap_;    ///< largest overlap of the particle [m]
+    std::vector<Vec3> wall_force_;         ///< force of the particle on the walls [N]
+    std::vector<Vec3> wall_moment_;        ///< its moment about the tank-frame origin [N m]
+    std::vector<double> overlap_;          ///< largest overlap of the particle [m]
     std::vector<std::uint8_t> near_wall_;  ///< within radius + skin of a wall at the last rebuild
+    static constexpr std::uint32_t far_from_walls = ~std::uint32_t{0};
+    std::vector<std::uint32_t> wall_index_;  ///< position in near_wall_list_, or far_from_walls
 
     // per particle near a wall, from the last rebuild (a Verlet list of wall triangles)
-    std::vector<std::uint32_t> near_wall_list_;   ///< the particles with near_wall_, ascending
+    std::vector<std::uint32_t> near_wall_list_;        ///< the particles with near_wall_, ascending
     std::vector<std::uint32_t> wall_candidate_start_;  ///< CSR over near_wall_list_
     std::vector<std::uint32_t> wall_candidates_;  ///< triangles within radius + skin at rebuild
-    bool clear_far_wall_history_ = false;  ///< the next wall stage empties the far histories
+    bool clear_far_wall_history_ = false;         ///< the next wall stage empties the far histories
+
+    std::vector<double> work_prefix_;  ///< estimated work of particles [0, i), from the lists
 
     Wrench wall_wrench_;
     double max_overlap_ = 0.0;

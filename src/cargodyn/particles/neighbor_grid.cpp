@@ -32,12 +32,11 @@ std::size_t NeighborGrid::cell_index(const std::array<int, 3>& c) const {
 }
 
 bool NeighborGrid::needs_rebuild(std::span<const Vec3> x) const {
-    if (x.size() != x_at_build_.size()) return true;
-    const double limit2 = 0.25 * skin_ * skin_;
+    if (!built_for(x.size())) return true;
     bool moved = false;
 #pragma omp parallel for reduction(|| : moved)
     for (std::size_t i = 0; i < x.size(); ++i)
-        if ((x[i] - x_at_build_[i]).squaredNorm() > limit2) moved = true;
+        if (moved_too_far(i, x[i])) moved = true;
     return moved;
 }
 

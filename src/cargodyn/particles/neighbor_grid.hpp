@@ -26,6 +26,12 @@ public:
 
     /// True when any particle moved more than half the skin since the last build.
     bool needs_rebuild(std::span<const Vec3> x) const;
+    /// The per-particle test of needs_rebuild(), for a caller that checks inside its own loop:
+    /// built_for(n) first, then moved_too_far(i, x_i) for each particle.
+    bool built_for(std::size_t n) const { return x_at_build_.size() == n; }
+    bool moved_too_far(std::size_t i, const Vec3& x) const {
+        return (x - x_at_build_[i]).squaredNorm() > 0.25 * skin_ * skin_;
+    }
     /// Particle order by cell (for sort_by_cell before build): order[k] = old index.
     std::vector<std::uint32_t> cell_order(std::span<const Vec3> x) const;
     /// Build the half list of pairs i < j with |x_i - x_j| < r_i + r_j + skin.
