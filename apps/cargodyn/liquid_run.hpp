@@ -13,7 +13,9 @@ namespace cargodyn::app {
 void write_settled_liquid(const scenario::Scenario& s, const SettledCargo& settled,
                           io::RunDirectory& dir);
 
-/// Run the scenario's [motion] for [run] duration on `settled.liquid`, writing into `dir`.
+/// Run the scenario's [motion] for [run] duration on `settled.liquid`, writing into `dir`: the
+/// shared loop of cargo_run with the liquid's columns (density deviation, time step), summary
+/// fields and frames.
 RunReport run_liquid_prescribed_motion(const scenario::Scenario& s, SettledCargo& settled,
                                        io::RunDirectory& dir, bool quiet);
 
