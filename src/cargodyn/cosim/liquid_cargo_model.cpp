@@ -10,9 +10,27 @@
 
 namespace cargodyn::cosim {
 
-LiquidCargoModel::LiquidCargoModel(std::unique_ptr<cargo::LiquidCargo> cargo)
-    : cargo_(std::move(cargo)) {
-    if (!cargo_) throw SimulationError("co-simulation: LiquidCargoModel needs a cargo");
+namespace {
+
+/// A new cargo in the state of `cargo` (particles, densities, still surface, time) whose SPH step
+/// starts afresh, as one read from a checkpoint does.
+std::unique_ptr<cargo::LiquidCargo> rebuilt(const cargo::LiquidCargo& cargo) {
+    cargo::LiquidFill state{cargo.particles(), cargo.fluid(), cargo.fill_surface_height()};
+    auto copy = std::make_unique<cargo::LiquidCargo>(cargo.tank(), std::move(state),
+                                                     cargo.sph().config(), cargo.gravity_world());
+    copy->set_time(cargo.time());
+    return copy;
+}
+
+}  // namespace
+
+LiquidCargoModel::LiquidCargoModel(std::unique_ptr<cargo::LiquidCargo> cargo) {
+    if (!cargo) throw SimulationError("co-simulation: LiquidCargoModel needs a cargo");
+    // a cargo that has stepped (settling) keeps the neighbour lists of an earlier build, and their
+    // order is the order of the sums; rebuilt from its state alone, it continues exactly as the
+    // same state read from the cache or cloned for a `cargodyn serve` session does, so an
+    // in-process and a TCP run give the same bits
+    cargo_ = rebuilt(*cargo);
 }
 
 CargoProperties LiquidCargoModel::properties() const {
@@ -66,12 +84,8 @@ void LiquidCargoModel::restore_state(std::span<const std::uint8_t> state) {
 }
 
 std::unique_ptr<LiquidCargoModel> LiquidCargoModel::clone() const {
-    cargo::LiquidFill state{cargo_->particles(), cargo_->fluid(), cargo_->fill_surface_height()};
-    auto copy = std::make_unique<cargo::LiquidCargo>(cargo_->tank(), std::move(state),
-                                                     cargo_->sph().config(),
-                                                     cargo_->gravity_world());
-    copy->set_time(cargo_->time());
-    return std::make_unique<LiquidCargoModel>(std::move(copy));
+    // the constructor rebuilds the copy once more: twice the SPH set-up, once per server session
+    return std::make_unique<LiquidCargoModel>(rebuilt(*cargo_));
 }
 
 }  // namespace cargodyn::cosim

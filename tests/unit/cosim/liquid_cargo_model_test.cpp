@@ -1,11 +1,13 @@
 // LiquidCargoModel: the liquid behind the co-simulation interface lands on each interval's end,
 // returns the wrench in world axes about the tank reference point, refuses an interval that does
-// not start at its time, and continues from a saved state as it would have without the save.
+// not start at its time, continues from a saved state as it would have without the save, and
+// starts from its state alone, so a clone (a `cargodyn serve` session) gives its bits.
 // References: statics (a liquid at rest in a tank at rest puts its weight on the tank), the
 // rotation of a wrench between frames, and the state itself. Tolerances: 2 % for the weight
 // (averaged over 20 intervals, 2.5 acoustic periods 4 H / c0 of the freshly filled liquid), 1e-9
 // relative for the rotation (round-off) and for the restart
-// (the neighbour lists are rebuilt in another order, so sums differ by round-off).
+// (the neighbour lists are rebuilt in another order, so sums differ by round-off); none for the
+// clone (the same state and the same lists give the same sums).
 #include "cargodyn/cosim/liquid_cargo_model.hpp"
 
 #include "cargodyn/core/error.hpp"
@@ -13,7 +15,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace cargodyn::cosim {
@@ -87,6 +91,31 @@ TEST(LiquidCargoModel, ContinuesFromASavedStateAsWithoutTheSave) {
     const Wrench again = model.advance(at_rest(0.005, 0.006));
     EXPECT_NEAR(again.force.z(), straight.force.z(), tolerance * std::abs(straight.force.z()));
     EXPECT_LT((again.force - straight.force).norm(), tolerance * straight.force.norm());
+}
+
+TEST(LiquidCargoModel, StartsFromItsStateAloneSoItsCloneGivesTheSameBits) {
+    // a cargo that has stepped, as a settled one has: its neighbour lists are from an earlier state
+    auto settled = small_liquid();
+    settled->advance(0.05, [](double) {
+        TankMotion m;
+        m.acceleration = Vec3(3.0, 0.0, 0.0);
+        return m;
+    });
+    settled->set_time(0.0);
+    LiquidCargoModel model(std::move(settled));
+    const auto copy = model.clone();
+    const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+    for (int k = 0; k < 10; ++k) {
+        TankMotionInterval i = at_rest(k * 1e-3, (k + 1) * 1e-3);
+        i.begin.acceleration = i.end.acceleration = Vec3(-3.0, 0.0, 0.0);  // braking: a surge
+        const Wrench a = model.advance(i), b = copy->advance(i);
+        for (int c = 0; c < 3; ++c) {
+            ASSERT_EQ(bits(a.force[c]), bits(b.force[c]))
+                << "interval " << k << ": " << a.force.transpose() << " against "
+                << b.force.transpose();
+            ASSERT_EQ(bits(a.torque[c]), bits(b.torque[c])) << "interval " << k;
+        }
+    }
 }
 
 }  // namespace
