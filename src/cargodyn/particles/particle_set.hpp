@@ -15,7 +15,10 @@ namespace cargodyn::particles {
 struct WallHistory {
     static constexpr int capacity = 4;  ///< a sphere in a box corner touches 3 walls
     std::array<std::uint32_t, capacity> feature{};
-    std::array<Vec3, capacity> spring{};  ///< tangential spring displacement [m, tank frame]
+    /// tangential spring displacement [m, tank frame]; zeroed, as Eigen leaves a default Vec3
+    /// uninitialised and the unused slots go into checkpoints
+    std::array<Vec3, capacity> spring{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+    static_assert(capacity == 4, "the initialiser of spring lists every slot");
     std::uint8_t count = 0;
 };
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <new>
+
 namespace cargodyn::particles {
 namespace {
 
@@ -59,6 +62,23 @@ TEST(ParticleSet, InertiaTensorOfTwoSpheresIsParallelAxis) {
     EXPECT_NEAR(j(1, 1), 2 * (i0 + m), 1e-12);
     EXPECT_NEAR(j(2, 2), 2 * (i0 + m), 1e-12);
     EXPECT_NEAR(j(0, 1), 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace cargodyn::particles
+
+namespace cargodyn::particles {
+namespace {
+
+// Eigen leaves a default-constructed Vec3 uninitialised; a wall history's unused slots are
+// written into checkpoints, so they must be zero (else two identical runs give different files).
+// Placement new over a buffer of 0xff bytes: an uninitialised slot would read back as NaN.
+TEST(WallHistory, StartsWithEverySpringSlotZero) {
+    alignas(WallHistory) unsigned char buffer[sizeof(WallHistory)];
+    std::memset(buffer, 0xff, sizeof(buffer));
+    const WallHistory* h = new (buffer) WallHistory;
+    EXPECT_EQ(h->count, 0);
+    for (const Vec3& s : h->spring) EXPECT_EQ(s, Vec3::Zero());
 }
 
 }  // namespace
