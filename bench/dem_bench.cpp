@@ -21,12 +21,13 @@ namespace {
 
 using namespace cargodyn;
 
+/// CARGODYN_BENCH_STAGED=1: the default benchmark times the staged step (for A/B runs).
 bool staged_from_env() {
     const char* v = std::getenv("CARGODYN_BENCH_STAGED");
     return v && std::string(v) == "1";
 }
 
-dem::DemConfig bench_config() {
+dem::DemConfig bench_config(bool staged = false) {
     dem::Material m;
     m.density = 2500.0;
     m.young_modulus = 5e6;
@@ -37,7 +38,7 @@ dem::DemConfig bench_config() {
     c.materials = {m};
     c.law = "hertz_mindlin";
     c.skin = 0.002;  // as LIGGGHTS "neighbor 0.002 bin"
-    c.staged = staged_from_env();  // the stage-by-stage reference step, for A/B runs
+    c.staged = staged;
     return c;
 }
 
@@ -67,12 +68,12 @@ std::filesystem::path cache_dir() {
 }
 
 /// The settled bed, cached on disk (settling 100k spheres takes minutes).
-cargo::ParticleCargo settled_bed(int layers, int settle_steps) {
+cargo::ParticleCargo settled_bed(int layers, int settle_steps, bool staged) {
     const auto tank = geometry::make_box_tank(1.0, 0.5, 0.5, 1, 0.0);
     const auto file = cache_dir() / fmt::format("bed_{}_{}.ckpt", layers, settle_steps);
     if (std::filesystem::exists(file)) {
         auto c = io::read_checkpoint(file);
-        cargo::ParticleCargo cargo(tank, c.particles, bench_config(), 1e-5);
+        cargo::ParticleCargo cargo(tank, c.particles, bench_config(staged), 1e-5);
         io::restore_checkpoint(cargo, std::move(c));
         return cargo;
     }
@@ -81,21 +82,21 @@ cargo::ParticleCargo settled_bed(int layers, int settle_steps) {
     cargo.advance(settle_steps * 5e-5, rest);
     io::write_checkpoint(file, cargo, "bench bed");
     auto c = io::read_checkpoint(file);
-    cargo::ParticleCargo timed(tank, c.particles, bench_config(), 1e-5);
+    cargo::ParticleCargo timed(tank, c.particles, bench_config(staged), 1e-5);
     io::restore_checkpoint(timed, std::move(c));
     return timed;
 }
 
-void settled_bed_benchmark(benchmark::State& state) {
-    const int particles_k = static_cast<int>(state.range(0));
-    const int threads = static_cast<int>(state.range(1));
+/// Times `steps` steps of the settled bed per iteration; counters: us per particle-step and the
+/// share of each stage the step ran (the fused step's loops, or the staged step's stages).
+void time_bed(benchmark::State& state, int particles_k, int threads, bool staged) {
     const int layers = particles_k == 20 ? 6 : 31;
     const int settle_steps = particles_k == 20 ? 10000 : 14000;
     // CARGODYN_BENCH_STEPS: shorter runs for many interleaved A/B samples
     const char* steps_env = std::getenv("CARGODYN_BENCH_STEPS");
     const int steps = steps_env ? std::atoi(steps_env) : particles_k == 20 ? 2000 : 600;
     omp_set_num_threads(threads);
-    auto bed = settled_bed(layers, settle_steps);
+    auto bed = settled_bed(layers, settle_steps, staged);
     const auto rest = [](double) { return TankMotion{}; };
     const double n = static_cast<double>(bed.particles().size());
     double seconds = 0.0, particle_steps = 0.0;
@@ -112,14 +113,22 @@ void settled_bed_benchmark(benchmark::State& state) {
     state.counters["contacts_per_particle"] = 2.0 * bed.dem().contact_count() / n;
     double total = 0.0;
     for (double s : bed.dem().stage_seconds()) total += s;
-    const auto share = [&](dem::Stage s) { return bed.dem().stage_seconds()[static_cast<int>(s)] / total; };
-    state.counters["share_neighbors"] = share(dem::Stage::update_neighbors);
-    state.counters["share_pair_forces"] = share(dem::Stage::pair_forces);
-    state.counters["share_wall_forces"] = share(dem::Stage::wall_forces);
-    state.counters["share_integration"] = share(dem::Stage::integrate_first_half) +
-                                          share(dem::Stage::integrate_second_half) +
-                                          share(dem::Stage::body_forces);
-    state.counters["share_check"] = share(dem::Stage::check);
+    for (int k = 0; k < static_cast<int>(dem::Stage::count); ++k)
+        if (const double s = bed.dem().stage_seconds()[k]; s > 0.0)
+            state.counters[fmt::format("share_{}", dem::stage_name(static_cast<dem::Stage>(k)))] =
+                s / total;
+}
+
+/// The default (fused) step: the figure compared with LIGGGHTS.
+void settled_bed_benchmark(benchmark::State& state) {
+    time_bed(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+             staged_from_env());
+}
+
+/// The staged step, one loop per stage: where a step spends its time (neighbour list, pair and
+/// wall forces, integration and body forces, check), the breakdown of docs/benchmarks.md.
+void stage_profile_benchmark(benchmark::State& state) {
+    time_bed(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), true);
 }
 
 }  // namespace
@@ -132,5 +141,13 @@ BENCHMARK(settled_bed_benchmark)
     ->Iterations(1)
     ->Repetitions(2)
     ->ReportAggregatesOnly(false);
+
+BENCHMARK(stage_profile_benchmark)
+    ->ArgsProduct({{20}, {1}})
+    ->ArgNames({"kparticles", "threads"})
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->Repetitions(1);
 
 BENCHMARK_MAIN();

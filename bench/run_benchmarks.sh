@@ -108,6 +108,17 @@ if [ -x "$build/bench/dem_bench" ]; then
             done
         done
     done
+    # where the step spends its time: the staged step (one loop per stage), 20k, one thread
+    echo "== DEM stage profile (the staged reference step, 20k, 1 thread)"
+    out="$log/stage_profile.json"
+    "$build/bench/dem_bench" --benchmark_filter='stage_profile_benchmark' \
+        --benchmark_out="$out" --benchmark_out_format=json >"${out%.json}.txt" 2>&1 &&
+        "$python" - "$out" <<'EOF'
+import json, sys
+b = [b for b in json.load(open(sys.argv[1]))["benchmarks"] if b.get("run_type") == "iteration"][0]
+print(f'staged step {b["us_per_particle_step"]:.4f} us per particle-step; ' +
+      ", ".join(f'{k[6:]} {100 * v:.1f}%' for k, v in b.items() if k.startswith("share_")))
+EOF
 else
     echo "== no $build/bench/dem_bench (build the target dem_bench)"
 fi
