@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <ostream>
+
 namespace cargodyn {
 namespace {
 
@@ -18,6 +20,10 @@ struct Case {
     double rolling_friction;
     int threads;
 };
+
+void PrintTo(const Case& c, std::ostream* os) {
+    *os << c.law << ", rolling friction " << c.rolling_friction << ", " << c.threads << " threads";
+}
 
 cargo::ParticleCargo make_cargo(const Case& c, bool staged) {
     dem::Material m;  // the benchmark material: E = 5 MPa, nu 0.3, e 0.5, mu 0.5
