@@ -5,10 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
-#include <regex>
-#include <thread>
 
 namespace cargodyn {
 namespace {
@@ -16,6 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing_support::read_file;
 using testing_support::run_cli;
+using testing_support::start_server;
 
 class CoupledCli : public testing_support::CliTest {
 protected:
@@ -90,19 +88,8 @@ TEST_F(CoupledCli, TcpRunEqualsTheInProcessRunBitForBit) {
     // the server on a free port; its first log line names it
     const auto log = dir_ / "serve.log";
     const auto served = scenario("served");
-    ASSERT_EQ(std::system((std::string(CARGODYN_BINARY) + " serve " + served.string() +
-                           " --port 0 --max-sessions 1 > " + log.string() + " 2>&1 &")
-                              .c_str()),
-              0);
-    std::smatch m;
-    std::string text;
-    const std::regex listening("listening on 127\\.0\\.0\\.1:([0-9]+)");
-    for (int i = 0; i < 600 && !std::regex_search(text, m, listening); ++i) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        text = read_file(log);
-    }
-    ASSERT_TRUE(std::regex_search(text, m, listening)) << text;
-    const std::string port = m[1];
+    const std::string port = start_server(served.string() + " --max-sessions 1", log);
+    ASSERT_FALSE(port.empty());
 
     const auto tcp = dir_ / "tcp";
     const auto r = run_cli("run -q " + scenario("coupled", "granular", "transport = \"tcp\"\nport = " + port).string() +

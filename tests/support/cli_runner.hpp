@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -35,6 +38,23 @@ inline std::string read_file(const std::filesystem::path& file) {
     std::stringstream text;
     text << in.rdbuf();
     return text.str();
+}
+
+/// Start `cargodyn serve ARGS --port 0` in the background, its output to `log`, and return the
+/// port its first log line names; "" (with a test failure) if it names none within 30 s.
+inline std::string start_server(const std::string& args, const std::filesystem::path& log) {
+    const std::string command = std::string(CARGODYN_BINARY) + " serve " + args + " --port 0 > " +
+                                log.string() + " 2>&1 &";
+    EXPECT_EQ(std::system(command.c_str()), 0);
+    std::smatch m;
+    std::string text;
+    const std::regex listening("listening on 127\\.0\\.0\\.1:([0-9]+)");
+    for (int i = 0; i < 600 && !std::regex_search(text, m, listening); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        text = read_file(log);
+    }
+    EXPECT_TRUE(std::regex_search(text, m, listening)) << text;
+    return m.empty() ? std::string() : std::string(m[1]);
 }
 
 /// A test fixture with a fresh folder dir_ (removed afterwards) and CARGODYN_CACHE_DIR inside it.
