@@ -299,7 +299,7 @@ void DemStep::build_wall_candidates(const ParticleSet& set, std::span<const Vec3
 
 void DemStep::estimate_work(std::size_t n) {
     // per particle: its own share of the pass, its pair slots (the law), the slots it gathers
-    // and its wall triangles, weighted by rough costs measured in the profile
+    // and its wall triangles; the weights are rough, read off the stage profile, not fitted
     const auto offsets = grid_.offsets();
     const auto reverse_offsets = grid_.reverse_offsets();
     work_prefix_.assign(n + 1, 0.0);
