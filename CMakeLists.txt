@@ -59,6 +59,10 @@ cargodyn_library(cargodyn_toml scenario FILES ${toml_files} DEPS cargodyn_core P
 cargodyn_library(cargodyn_particles particles DEPS cargodyn_core)
 cargodyn_library(cargodyn_geometry geometry DEPS cargodyn_core)
 cargodyn_library(cargodyn_dem dem DEPS cargodyn_particles cargodyn_geometry)
+# the batched pair law: no fused multiply-add (each SIMD lane rounds as the scalar loop does, the
+# two are tested bit for bit) and no errno from sqrt (so that it vectorises)
+set_source_files_properties(src/cargodyn/dem/pair_batch.cpp
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
 cargodyn_library(cargodyn_sph sph DEPS cargodyn_particles cargodyn_geometry)
 # OpenVDB (libopenvdb-dev) for the liquid's free-surface mesh in the output, found by hand (its
 # FindOpenVDB module wants Boost components we do not use); without it the rest builds and

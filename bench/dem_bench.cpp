@@ -27,6 +27,12 @@ bool staged_from_env() {
     return v && std::string(v) == "1";
 }
 
+/// CARGODYN_BENCH_SCALAR_PAIRS=1: the scalar pair loop instead of the batched one (A/B runs).
+bool scalar_pairs_from_env() {
+    const char* v = std::getenv("CARGODYN_BENCH_SCALAR_PAIRS");
+    return v && std::string(v) == "1";
+}
+
 dem::DemConfig bench_config(bool staged = false) {
     dem::Material m;
     m.density = 2500.0;
@@ -39,6 +45,7 @@ dem::DemConfig bench_config(bool staged = false) {
     c.law = "hertz_mindlin";
     c.skin = 0.002;  // as LIGGGHTS "neighbor 0.002 bin"
     c.staged = staged;
+    c.scalar_pairs = scalar_pairs_from_env();
     return c;
 }
 

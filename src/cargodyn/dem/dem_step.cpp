@@ -88,6 +88,8 @@ DemStep::DemStep(const DemConfig& config, const geometry::TriangleMesh& mesh,
 
 void DemStep::prime(ParticleSet& set, const FrameLoads& loads, double damping_rate) {
     update_neighbors(set);
+    for (std::size_t i = 0; i < set.size(); ++i)
+        max_drift2_ = std::max(max_drift2_, (set.x[i] - x_at_build_[i]).squaredNorm());
     compute_forces(set, loads, 0.0, damping_rate);
 }
 
@@ -133,6 +135,7 @@ void DemStep::fused_step(ParticleSet& set, const FrameLoads& loads, double dt,
         StageTimer t(stage_seconds_, Stage::update_neighbors);
         reorder_and_rebuild(set);
     }
+    scan_limit_ = scan_limit();
     const BodyLoad load = body_load_of(loads, damping_rate);
     std::visit(
         [&](const auto& table) {
@@ -201,18 +204,20 @@ bool DemStep::kick_drift_and_test(ParticleSet& set, double dt) {
         integrate_first_half(set, dt);
         return true;
     }
-    bool moved = false;
-#pragma omp parallel reduction(|| : moved)
+    double drift2 = 0.0;
+#pragma omp parallel reduction(max : drift2)
     {
         const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
         for (std::size_t i = first; i < last; ++i) {
             set.v[i] += (0.5 * dt / set.mass[i]) * set.force[i];
             set.omega[i] += (0.5 * dt / set.inertia[i]) * set.torque[i];
             set.x[i] += dt * set.v[i];
-            if (grid_.moved_too_far(i, set.x[i])) moved = true;
+            drift2 = std::max(drift2, (set.x[i] - x_at_build_[i]).squaredNorm());
         }
     }
-    return moved;
+    max_drift2_ = std::max(max_drift2_, drift2);
+    // as NeighborGrid::moved_too_far
+    return drift2 > 0.25 * grid_.skin() * grid_.skin();
 }
 
 void DemStep::update_neighbors(ParticleSet& set) {
@@ -229,8 +234,12 @@ void DemStep::reorder_and_rebuild(ParticleSet& set) {
 
 void DemStep::rebuild_list(const ParticleSet& set, std::span<const Vec3> x,
                            const std::vector<PairHistoryEntry>& history) {
-    grid_.build(x, set.radius);
+    grid_.build(x, set.radius, particles::NeighborGrid::SlotOrder::gap);
     x_at_build_.assign(x.begin(), x.end());
+    // zero when the list is built at the current positions; after restore() the drift since
+    max_drift2_ = 0.0;
+    for (std::size_t i = 0; i < set.size(); ++i)
+        max_drift2_ = std::max(max_drift2_, (set.x[i] - x[i]).squaredNorm());
     const std::size_t slots = grid_.pair_count();
     spring_.assign(slots, Vec3::Zero());
     pair_.assign(slots, PairResult{});
@@ -250,16 +259,17 @@ void DemStep::rebuild_list(const ParticleSet& set, std::span<const Vec3> x,
 
     std::vector<std::uint32_t> index_of_id(set.size());
     for (std::uint32_t i = 0; i < set.size(); ++i) index_of_id[set.id[i]] = i;
-    const auto offsets = grid_.offsets();
-    const auto partner = grid_.partner();
+    // a slot beyond the scan limit cannot touch now (scan_limit()): the pair loop, which will
+    // not visit it, would have let its spring go
+    const double limit = scan_limit();
+    const auto gap = grid_.gap();
     for (const PairHistoryEntry& e : history) {
         if (e.owner_id >= set.size() || e.partner_id >= set.size()) continue;
         std::uint32_t i = index_of_id[e.owner_id], j = index_of_id[e.partner_id];
         Vec3 spring = e.spring;
         if (i > j) std::swap(i, j), spring = -spring;  // the spring seen from the other side
-        const auto first = partner.begin() + offsets[i], last = partner.begin() + offsets[i + 1];
-        const auto it = std::lower_bound(first, last, j);
-        if (it != last && *it == j) spring_[it - partner.begin()] = spring;
+        if (const std::size_t s = grid_.find_slot(i, j); s < slots && gap[s] <= limit)
+            spring_[s] = spring;
     }
 }
 
@@ -312,6 +322,12 @@ void DemStep::estimate_work(std::size_t n) {
     }
 }
 
+double DemStep::scan_limit() const {
+    // two particles that each moved at most D since the build are at least their gap at the
+    // build less 2 D apart; the margin covers the round-off of the gap and the distances
+    return 2.0 * std::sqrt(max_drift2_) + 1e-9 * grid_.skin();
+}
+
 std::pair<std::size_t, std::size_t> DemStep::block_of(int t, int threads, std::size_t n) const {
     if (work_prefix_.size() != n + 1) return {n * t / threads, n * (t + 1) / threads};
     const double total = work_prefix_.back();
@@ -347,6 +363,10 @@ void DemStep::restore(const ParticleSet& set, std::span<const Vec3> positions_at
 
 template <class Law, bool rolling, class Table>
 void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
+    if (!config_.scalar_pairs) {
+        add_pair_forces_batched<Law, rolling>(set, table, dt);
+        return;
+    }
     const std::size_t n = set.size();
     const auto offsets = grid_.offsets();
     const auto partner = grid_.partner();
@@ -425,13 +445,140 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
     contacts_ = contacts;
 }
 
+template <class Law, bool rolling, class Table>
+void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, double dt) {
+    const std::size_t n = set.size();
+    overlap_.resize(n);
+    if (batches_.size() < static_cast<std::size_t>(omp_get_max_threads()))
+        batches_.resize(omp_get_max_threads());
+    std::size_t contacts = 0;
+
+    // the scalar loop's work in steps: the touching slots of the thread's particles are listed
+    // without a branch (the test is true for about every third slot, so a branch mispredicts
+    // often), their inputs gathered into a batch, the law run over the batch in SIMD, and
+    // apply_batch() sums the owners' shares and stores the partners' in slot order, as the
+    // scalar loop does
+#pragma omp parallel reduction(+ : contacts)
+    {
+        // local copies: the compiler then knows that the stores below do not change them
+        const std::uint32_t* __restrict offsets = grid_.offsets().data();
+        const std::uint32_t* __restrict partner = grid_.partner().data();
+        const std::uint32_t* __restrict reverse_position = grid_.reverse_position().data();
+        const double* __restrict gap = grid_.gap().data();
+        const double limit = scan_limit_;
+        const Vec3* __restrict x = set.x.data();
+        const double* __restrict radius = set.radius.data();
+        std::uint8_t* __restrict touching = touching_.data();
+        Vec3* __restrict spring = spring_.data();
+        Vec3* __restrict force = set.force.data();
+        Vec3* __restrict torque = set.torque.data();
+        double* __restrict overlap = overlap_.data();
+
+        const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
+        ThreadBatch& tb = batches_[omp_get_thread_num()];
+        int listed = 0;
+        const auto flush = [&] {
+            gather_batch(set, tb, listed, table.materials + 1);
+            evaluate_pairs(tb.batch, table.pairs.data(), table.materials == 1, dt);
+            apply_batch<rolling>(set, tb, table, dt);
+            contacts += static_cast<std::size_t>(listed);
+            listed = 0;
+        };
+        for (std::size_t i = first; i < last; ++i) {
+            force[i].setZero();
+            torque[i].setZero();
+            overlap[i] = 0.0;
+            const Vec3 xi = x[i];
+            const double ri = radius[i];
+            // slots in gap order: the first beyond the limit ends the row (scan_limit())
+            for (std::uint32_t s = offsets[i]; s < offsets[i + 1] && gap[s] <= limit; ++s) {
+                if (listed == PairBatch::capacity) flush();
+                const std::uint32_t j = partner[s];
+                const double range = ri + radius[j];
+                const bool touches = !((xi - x[j]).squaredNorm() >= range * range);
+                touching[reverse_position[s]] = touches;
+                tb.slot[listed] = s;
+                tb.owner[listed] = static_cast<std::uint32_t>(i);
+                listed += touches;
+                // a spring outlives its contact only until the next evaluation
+                const Vec3& sp = spring[s];
+                const bool loaded = (sp.x() != 0.0) | (sp.y() != 0.0) | (sp.z() != 0.0);
+                if (!touches & loaded) spring[s].setZero();
+            }
+        }
+        if (listed > 0) flush();
+    }
+    contacts_ = contacts;
+}
+
+void DemStep::gather_batch(const ParticleSet& set, ThreadBatch& tb, int listed,
+                           std::size_t materials) const {
+    const std::uint32_t* __restrict partner = grid_.partner().data();
+    const Vec3* __restrict x = set.x.data();
+    const Vec3* __restrict v = set.v.data();
+    const Vec3* __restrict w = set.omega.data();
+    const double* __restrict radius = set.radius.data();
+    const double* __restrict mass = set.mass.data();
+    const std::uint16_t* __restrict material = set.material.data();
+    const Vec3* __restrict spring = spring_.data();
+    PairBatch& b = tb.batch;
+    for (int e = 0; e < listed; ++e) {
+        const std::uint32_t s = tb.slot[e], i = tb.owner[e], j = partner[s];
+        // the expressions of the scalar loop, so that the same bits go in
+        const Vec3 d = x[i] - x[j];
+        const Vec3 dv = v[i] - v[j];
+        const Vec3 spin = radius[i] * w[i] + radius[j] * w[j];
+        b.dx[e] = d.x(), b.dy[e] = d.y(), b.dz[e] = d.z();
+        b.dist2[e] = d.squaredNorm();
+        b.ri[e] = radius[i], b.rj[e] = radius[j];
+        b.mi[e] = mass[i], b.mj[e] = mass[j];
+        b.vx[e] = dv.x(), b.vy[e] = dv.y(), b.vz[e] = dv.z();
+        b.wx[e] = spin.x(), b.wy[e] = spin.y(), b.wz[e] = spin.z();
+        b.sx[e] = spring[s].x(), b.sy[e] = spring[s].y(), b.sz[e] = spring[s].z();
+        b.pair_index[e] = static_cast<std::uint32_t>(material[i] * materials + material[j]);
+    }
+    b.size = listed;
+}
+
+template <bool rolling, class Table>
+void DemStep::apply_batch(ParticleSet& set, ThreadBatch& tb, const Table& table, double dt) {
+    const PairBatch& b = tb.batch;
+    const auto partner = grid_.partner();
+    const auto reverse_position = grid_.reverse_position();
+    // entries are in slot order, so each owner sums its slots in the scalar loop's order
+    for (int e = 0; e < b.size; ++e) {
+        const std::uint32_t s = tb.slot[e], i = tb.owner[e];
+        const std::uint32_t k = reverse_position[s];
+        const PairResult result{Vec3(b.fx[e], b.fy[e], b.fz[e]), Vec3(b.ax[e], b.ay[e], b.az[e])};
+        spring_[s] = Vec3(b.sx[e], b.sy[e], b.sz[e]);
+        set.force[i] += result.force;
+        set.torque[i] += set.radius[i] * result.arm_torque;
+        pair_[k] = result;
+        overlap_[i] = std::max(overlap_[i], b.overlap[e]);
+        if constexpr (rolling) {
+            const std::uint32_t j = partner[s];
+            const auto& p = table(set.material[i], set.material[j]);
+            const double r_eff = set.radius[i] * set.radius[j] / (set.radius[i] + set.radius[j]);
+            const double i_eff =
+                set.inertia[i] * set.inertia[j] / (set.inertia[i] + set.inertia[j]);
+            const Vec3 torque = dt > 0.0 ? rolling_torque(set.omega[i] - set.omega[j], p.mu_roll,
+                                                          r_eff, b.normal_force[e], i_eff, dt)
+                                         : Vec3::Zero();
+            set.torque[i] += torque;
+            pair_roll_[k] = torque;
+        }
+    }
+}
+
 template <bool rolling>
 void DemStep::gather_partner_share(const ParticleSet& set, std::size_t i, Vec3& force,
                                    Vec3& torque) const {
     // the partner's share, -F, in a fixed order; the torque of the tangential force is
     // -(n x F_t) times the particle's own radius on both sides
     const auto reverse_offsets = grid_.reverse_offsets();
-    for (std::uint32_t k = reverse_offsets[i]; k < reverse_offsets[i + 1]; ++k) {
+    const auto reverse_gap = grid_.reverse_gap();
+    for (std::uint32_t k = reverse_offsets[i];
+         k < reverse_offsets[i + 1] && reverse_gap[k] <= scan_limit_; ++k) {
         if (!touching_[k]) continue;
         force -= pair_[k].force;
         torque += set.radius[i] * pair_[k].arm_torque;

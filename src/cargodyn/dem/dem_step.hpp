@@ -16,12 +16,14 @@
 
 #include "cargodyn/core/rigid_motion.hpp"
 #include "cargodyn/dem/contact_law.hpp"
+#include "cargodyn/dem/pair_batch.hpp"
 #include "cargodyn/geometry/mesh_contact_grid.hpp"
 #include "cargodyn/geometry/triangle_mesh.hpp"
 #include "cargodyn/particles/neighbor_grid.hpp"
 #include "cargodyn/particles/particle_set.hpp"
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,6 +56,9 @@ struct DemConfig {
     /// pair forces, one per-particle pass). true: one parallel loop per stage, each timed — the
     /// stage profile, and the reference the fused step is tested against bit for bit.
     bool staged = false;
+    /// true: the reference pair loop, one slot at a time; false: the batched loop that runs the
+    /// law in SIMD (pair_batch.hpp), tested against it bit for bit.
+    bool scalar_pairs = false;
 };
 
 /// Tangential-spring history of one particle pair, by particle id (for checkpoints).
@@ -123,6 +128,19 @@ class DemStep {
     void update_neighbors(particles::ParticleSet& set);
     template <class Law, bool rolling, class Table>
     void add_pair_forces(particles::ParticleSet& set, const Table& table, double dt);
+    template <class Law, bool rolling, class Table>
+    void add_pair_forces_batched(particles::ParticleSet& set, const Table& table, double dt);
+    /// The batched pair loop's buffers of one thread: the batch and each entry's slot and owner
+    /// (listed without a branch, so one past the last touching slot is written too).
+    struct ThreadBatch {
+        PairBatch batch;
+        std::uint32_t slot[PairBatch::capacity];
+        std::uint32_t owner[PairBatch::capacity];
+    };
+    void gather_batch(const particles::ParticleSet& set, ThreadBatch& tb, int listed,
+                      std::size_t materials) const;
+    template <bool rolling, class Table>
+    void apply_batch(particles::ParticleSet& set, ThreadBatch& tb, const Table& table, double dt);
     template <bool rolling>
     void gather_pair_forces(particles::ParticleSet& set);
     template <class Law, class Table>
@@ -155,6 +173,9 @@ class DemStep {
     /// blocks of about equal estimated work, the same in each of its loops, so that a particle's
     /// data stays in one core's cache from loop to loop (docs/benchmarks.md).
     std::pair<std::size_t, std::size_t> block_of(int t, int threads, std::size_t n) const;
+    /// Gap at the build beyond which a pair cannot touch now: 2 x the largest drift since the
+    /// build, plus round-off (the slots are in gap order, so pair loops stop at the first).
+    double scan_limit() const;
     void estimate_work(std::size_t n);
 
     // neighbour lists
@@ -169,6 +190,9 @@ class DemStep {
     bool has_rolling_;
     particles::NeighborGrid grid_;
     std::vector<Vec3> x_at_build_;
+    double max_drift2_ = 0.0;  ///< largest squared drift of a particle since the build [m^2]
+    /// The pair loops' scan_limit() of this step; infinite (every slot) outside the fused step.
+    double scan_limit_ = std::numeric_limits<double>::infinity();
 
     // per pair slot of the half list, indexed by slot
     std::vector<Vec3> spring_;  ///< tangential spring, owner's side [m]
@@ -182,6 +206,7 @@ class DemStep {
     std::vector<PairResult> pair_;
     std::vector<std::uint8_t> touching_;  ///< the pair overlapped at the last force evaluation
     std::vector<Vec3> pair_roll_;         ///< rolling torque on the owner [N m]; only with rolling
+    std::vector<ThreadBatch> batches_;  ///< one per thread (scratch space)
 
     // per particle
     std::vector<Vec3> wall_force_;         ///< force of the particle on the walls [N]

@@ -61,8 +61,10 @@ std::vector<std::uint32_t> NeighborGrid::cell_order(std::span<const Vec3> x) con
     return scratch.cell_particles_;
 }
 
-void NeighborGrid::build(std::span<const Vec3> x, std::span<const double> radius) {
+void NeighborGrid::build(std::span<const Vec3> x, std::span<const double> radius,
+                         SlotOrder order) {
     bin(x);
+    order_ = order;
     const std::size_t n = x.size();
     offsets_.assign(n + 1, 0);
 
@@ -110,6 +112,10 @@ void NeighborGrid::build(std::span<const Vec3> x, std::span<const double> radius
         // sorted partners make slot order independent of cell traversal details
         std::sort(partner_.begin() + offsets_[i], partner_.begin() + offsets_[i + 1]);
     }
+    if (order == SlotOrder::gap)
+        order_rows_by_gap(x, radius);
+    else
+        gap_.clear(), reverse_gap_.clear();
 
     // transpose: for each particle the slots in which it is the partner
     reverse_offsets_.assign(n + 1, 0);
@@ -124,8 +130,58 @@ void NeighborGrid::build(std::span<const Vec3> x, std::span<const double> radius
         reverse_position_[slot] = k;
     }
 
+    if (order == SlotOrder::gap) order_reverse_rows_by_gap();
+
     x_at_build_.assign(x.begin(), x.end());
     ++builds_;
+}
+
+void NeighborGrid::order_rows_by_gap(std::span<const Vec3> x, std::span<const double> radius) {
+    gap_.resize(partner_.size());
+    const std::size_t n = x.size();
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t first = offsets_[i], count = offsets_[i + 1] - first;
+        std::pair<double, std::uint32_t> row[64];
+        std::vector<std::pair<double, std::uint32_t>> long_row;
+        auto* r = count <= 64 ? row : (long_row.resize(count), long_row.data());
+        for (std::uint32_t k = 0; k < count; ++k) {
+            const std::uint32_t j = partner_[first + k];
+            r[k] = {(x[i] - x[j]).norm() - radius[i] - radius[j], j};
+        }
+        // by gap, ties by partner: the same order on any machine and thread count
+        std::sort(r, r + count);
+        for (std::uint32_t k = 0; k < count; ++k) {
+            gap_[first + k] = r[k].first;
+            partner_[first + k] = r[k].second;
+        }
+    }
+}
+
+void NeighborGrid::order_reverse_rows_by_gap() {
+    const std::size_t n = reverse_offsets_.size() - 1;
+    reverse_gap_.resize(reverse_slots_.size());
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t j = 0; j < n; ++j) {
+        const auto first = reverse_slots_.begin() + reverse_offsets_[j];
+        const auto last = reverse_slots_.begin() + reverse_offsets_[j + 1];
+        std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) {
+            return gap_[a] != gap_[b] ? gap_[a] < gap_[b] : a < b;
+        });
+        for (auto it = first; it != last; ++it) {
+            const auto k = static_cast<std::uint32_t>(it - reverse_slots_.begin());
+            reverse_position_[*it] = k;
+            reverse_gap_[k] = gap_[*it];
+        }
+    }
+}
+
+std::size_t NeighborGrid::find_slot(std::uint32_t i, std::uint32_t j) const {
+    const auto first = partner_.begin() + offsets_[i], last = partner_.begin() + offsets_[i + 1];
+    const auto it = order_ == SlotOrder::partner ? std::lower_bound(first, last, j)
+                                                 : std::find(first, last, j);
+    return it != last && *it == j ? static_cast<std::size_t>(it - partner_.begin())
+                                  : partner_.size();
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(

@@ -34,10 +34,16 @@ public:
     }
     /// Particle order by cell (for sort_by_cell before build): order[k] = old index.
     std::vector<std::uint32_t> cell_order(std::span<const Vec3> x) const;
+    /// How the slots of a row are ordered: by partner index, or by the gap between the two
+    /// surfaces at the build, so that a pair loop that knows how far the particles have moved
+    /// since can stop at the first slot that cannot touch (DemStep).
+    enum class SlotOrder { partner, gap };
     /// Build the half list of pairs i < j with |x_i - x_j| < r_i + r_j + skin.
-    void build(std::span<const Vec3> x, std::span<const double> radius);
+    void build(std::span<const Vec3> x, std::span<const double> radius,
+               SlotOrder order = SlotOrder::partner);
 
-    /// Pair slots owned by i are [offsets()[i], offsets()[i+1]); partner()[slot] is j > i.
+    /// Pair slots owned by i are [offsets()[i], offsets()[i+1]); partner()[slot] is j > i,
+    /// ascending in j or, with SlotOrder::gap, in gap() (ties by j).
     std::span<const std::uint32_t> offsets() const { return offsets_; }
     std::span<const std::uint32_t> partner() const { return partner_; }
     /// Slots in which i is the partner: [reverse_offsets()[i], reverse_offsets()[i+1]) into
@@ -47,6 +53,13 @@ public:
     /// Inverse of reverse_slots(): reverse_slots()[reverse_position()[slot]] == slot. A pair loop
     /// over the owners can write each result where the partner's gather reads it in sequence.
     std::span<const std::uint32_t> reverse_position() const { return reverse_position_; }
+    /// With SlotOrder::gap: |x_i - x_j| - r_i - r_j at the build, per slot and in transpose
+    /// order (each reverse row ascending in it, ties by slot); empty otherwise.
+    std::span<const double> gap() const { return gap_; }
+    std::span<const double> reverse_gap() const { return reverse_gap_; }
+    SlotOrder slot_order() const { return order_; }
+    /// The slot of the pair (i, j), i < j, or pair_count() when it is not in the list.
+    std::size_t find_slot(std::uint32_t i, std::uint32_t j) const;
     /// Owner of each slot.
     std::span<const std::uint32_t> owner() const { return owner_; }
 
@@ -59,6 +72,8 @@ private:
     std::array<int, 3> cell_of(const Vec3& p) const;
     std::size_t cell_index(const std::array<int, 3>& c) const;
     void bin(std::span<const Vec3> x);
+    void order_rows_by_gap(std::span<const Vec3> x, std::span<const double> radius);
+    void order_reverse_rows_by_gap();
 
     Vec3 min_;
     double cell_size_;
@@ -68,6 +83,8 @@ private:
     std::vector<std::uint32_t> cell_particles_;  // particle indices ordered by cell
     std::vector<std::uint32_t> offsets_, partner_, owner_;
     std::vector<std::uint32_t> reverse_offsets_, reverse_slots_, reverse_position_;
+    std::vector<double> gap_, reverse_gap_;
+    SlotOrder order_ = SlotOrder::partner;
     std::vector<Vec3> x_at_build_;
     std::size_t builds_ = 0;
 };

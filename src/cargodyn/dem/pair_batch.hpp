@@ -1,0 +1,53 @@
+// The contact law over a batch of touching pair slots at once, component by component, so that
+// the compiler runs it in SIMD registers (AVX-512, AVX2 or SSE2, chosen when the program starts).
+//
+// Design note: the scalar pair loop of DemStep evaluated one slot at a time with a branch on
+// "touching" that the processor mispredicts about every other slot, and its arithmetic ran one
+// double per instruction. The batched loop gathers the touching slots' inputs into the arrays
+// below (structure of arrays), evaluates the law over them in one vectorised loop, and scatters
+// the results in slot order. Every lane does the scalar loop's operations in the scalar loop's
+// order (no fused multiply-add: the file is built with -ffp-contract=off; sqrt and division are
+// exact in SIMD), so the two give the same bits; the scalar loop stays as the oracle
+// (DemConfig::scalar_pairs, tests/unit/dem/batched_pairs_test.cpp).
+#pragma once
+
+#include "cargodyn/dem/hertz_mindlin.hpp"
+#include "cargodyn/dem/linear_spring_dashpot.hpp"
+
+#include <cstdint>
+
+namespace cargodyn::dem {
+
+/// Touching pair slots, gathered for one evaluation of the law. Particle i is the slot's owner,
+/// j its partner; vectors are split into components.
+struct PairBatch {
+    static constexpr int capacity = 128;  ///< slots per evaluation: the arrays stay in L1 cache
+
+    // inputs
+    alignas(64) double dx[capacity], dy[capacity], dz[capacity];  ///< x_i - x_j [m]
+    alignas(64) double dist2[capacity];                          ///< |x_i - x_j|^2 [m^2]
+    alignas(64) double ri[capacity], rj[capacity];               ///< radii [m]
+    alignas(64) double mi[capacity], mj[capacity];               ///< masses [kg]
+    alignas(64) double vx[capacity], vy[capacity], vz[capacity];  ///< v_i - v_j [m/s]
+    /// r_i omega_i + r_j omega_j [m/s]: the spin part of the contact-point velocity
+    alignas(64) double wx[capacity], wy[capacity], wz[capacity];
+    alignas(64) std::uint32_t pair_index[capacity];  ///< entry of the law's pair table
+    // tangential spring [m]: in before the step, out after
+    alignas(64) double sx[capacity], sy[capacity], sz[capacity];
+    // outputs
+    alignas(64) double fx[capacity], fy[capacity], fz[capacity];  ///< force on i [N]
+    alignas(64) double ax[capacity], ay[capacity], az[capacity];  ///< -(n x F_t) [N]
+    alignas(64) double normal_force[capacity];                    ///< [N]
+    alignas(64) double overlap[capacity];                         ///< [m]
+
+    int size = 0;
+};
+
+/// Evaluate the law for entries [0, size) of `batch`: springs advanced, forces out. `table` is
+/// the law's pair table; `uniform` says every entry uses table[0] (one material), otherwise
+/// entry e uses table[pair_index[e]].
+void evaluate_pairs(PairBatch& batch, const HertzMindlin::Pair* table, bool uniform, double dt);
+void evaluate_pairs(PairBatch& batch, const LinearSpringDashpot::Pair* table, bool uniform,
+                    double dt);
+
+}  // namespace cargodyn::dem
