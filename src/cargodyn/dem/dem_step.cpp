@@ -73,6 +73,20 @@ class StageTimer {
     std::chrono::steady_clock::time_point start_;
 };
 
+/// Adds the seconds of one thread's share of a parallel loop to its slot (DemStep::rebalance).
+class BusyTimer {
+  public:
+    explicit BusyTimer(std::vector<double>& busy)
+        : slot_(busy[omp_get_thread_num()]), start_(std::chrono::steady_clock::now()) {}
+    ~BusyTimer() {
+        slot_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+
+  private:
+    double& slot_;
+    std::chrono::steady_clock::time_point start_;
+};
+
 }  // namespace
 
 DemStep::DemStep(const DemConfig& config, const geometry::TriangleMesh& mesh,
@@ -87,6 +101,7 @@ DemStep::DemStep(const DemConfig& config, const geometry::TriangleMesh& mesh,
                       skin_of(config, max_radius(set)))) {}
 
 void DemStep::prime(ParticleSet& set, const FrameLoads& loads, double damping_rate) {
+    prepare_shares(omp_get_max_threads());
     update_neighbors(set);
     for (std::size_t i = 0; i < set.size(); ++i)
         max_drift2_ = std::max(max_drift2_, (set.x[i] - x_at_build_[i]).squaredNorm());
@@ -94,6 +109,7 @@ void DemStep::prime(ParticleSet& set, const FrameLoads& loads, double damping_ra
 }
 
 void DemStep::step(ParticleSet& set, const FrameLoads& loads, double dt, double damping_rate) {
+    prepare_shares(omp_get_max_threads());
     if (config_.staged)
         staged_step(set, loads, dt, damping_rate);
     else
@@ -101,8 +117,10 @@ void DemStep::step(ParticleSet& set, const FrameLoads& loads, double dt, double 
 }
 
 DemStep::BodyLoad DemStep::body_load_of(const FrameLoads& loads, double damping_rate) {
+    const bool rotating = loads.angular_velocity_tank != Vec3::Zero() ||
+                          loads.angular_acceleration_tank != Vec3::Zero();
     return {loads.gravity_tank - loads.acceleration_tank, loads.angular_velocity_tank,
-            loads.angular_acceleration_tank, damping_rate};
+            loads.angular_acceleration_tank, damping_rate, rotating};
 }
 
 void DemStep::staged_step(ParticleSet& set, const FrameLoads& loads, double dt,
@@ -154,6 +172,7 @@ void DemStep::fused_step(ParticleSet& set, const FrameLoads& loads, double dt,
                 per_particle_pass<Law, false>(set, table, load, dt);
         },
         law_);
+    rebalance();
 }
 
 void DemStep::compute_forces(ParticleSet& set, const FrameLoads& loads, double dt,
@@ -208,6 +227,7 @@ bool DemStep::kick_drift_and_test(ParticleSet& set, double dt) {
 #pragma omp parallel reduction(max : drift2)
     {
         const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
+        const BusyTimer busy(busy_seconds_);
         for (std::size_t i = first; i < last; ++i) {
             set.v[i] += (0.5 * dt / set.mass[i]) * set.force[i];
             set.omega[i] += (0.5 * dt / set.inertia[i]) * set.torque[i];
@@ -330,15 +350,42 @@ double DemStep::scan_limit() const {
 
 std::pair<std::size_t, std::size_t> DemStep::block_of(int t, int threads, std::size_t n) const {
     if (work_prefix_.size() != n + 1) return {n * t / threads, n * (t + 1) / threads};
+    const bool shared = share_.size() == static_cast<std::size_t>(threads);
     const double total = work_prefix_.back();
     const auto bound = [&](int k) -> std::size_t {
         if (k == 0) return 0;
         if (k == threads) return n;
-        const auto it =
-            std::lower_bound(work_prefix_.begin(), work_prefix_.end(), total * k / threads);
+        double before = 0.0;  // the work of threads [0, k)
+        for (int q = 0; q < k; ++q) before += shared ? share_[q] : 1.0 / threads;
+        const auto it = std::lower_bound(work_prefix_.begin(), work_prefix_.end(), total * before);
         return static_cast<std::size_t>(it - work_prefix_.begin());
     };
     return {bound(t), bound(t + 1)};
+}
+
+void DemStep::prepare_shares(int threads) {
+    if (share_.size() == static_cast<std::size_t>(threads)) return;
+    share_.assign(threads, 1.0 / threads);
+    busy_seconds_.assign(threads, 0.0);
+}
+
+void DemStep::rebalance() {
+    // each thread's speed is its share of the work over its busy time; move the shares a part
+    // of the way towards the speeds so that one noisy step does not swing them
+    const std::size_t threads = share_.size();
+    double total_speed = 0.0;
+    for (std::size_t t = 0; t < threads; ++t) {
+        if (!(busy_seconds_[t] > 0.0)) return busy_seconds_.assign(threads, 0.0);
+        total_speed += share_[t] / busy_seconds_[t];
+    }
+    for (std::size_t t = 0; t < threads; ++t) {
+        const double target = share_[t] / busy_seconds_[t] / total_speed;
+        share_[t] = std::clamp(0.8 * share_[t] + 0.2 * target, 0.25 / threads, 4.0 / threads);
+    }
+    double sum = 0.0;
+    for (const double x : share_) sum += x;
+    for (double& x : share_) x /= sum;
+    busy_seconds_.assign(threads, 0.0);
 }
 
 std::vector<PairHistoryEntry> DemStep::pair_history(const ParticleSet& set) const {
@@ -391,6 +438,7 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
 #pragma omp parallel reduction(+ : contacts)
     {
         const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
+        const BusyTimer busy(busy_seconds_);
         for (std::size_t i = first; i < last; ++i) {
             double largest = 0.0;
             Vec3 f = Vec3::Zero(), t = Vec3::Zero();
@@ -453,11 +501,10 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
         batches_.resize(omp_get_max_threads());
     std::size_t contacts = 0;
 
-    // the scalar loop's work in steps: the touching slots of the thread's particles are listed
-    // without a branch (the test is true for about every third slot, so a branch mispredicts
-    // often), their inputs gathered into a batch, the law run over the batch in SIMD, and
-    // apply_batch() sums the owners' shares and stores the partners' in slot order, as the
-    // scalar loop does
+    // the scalar loop's work in steps: the inputs of the touching slots of the thread's
+    // particles are gathered into a batch without a branch (a branch on "touching" mispredicts
+    // often), the law runs over the batch in SIMD, and apply_batch() sums the owners' shares and
+    // stores the partners' in slot order, as the scalar loop does
 #pragma omp parallel reduction(+ : contacts)
     {
         // local copies: the compiler then knows that the stores below do not change them
@@ -467,7 +514,12 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
         const double* __restrict gap = grid_.gap().data();
         const double limit = scan_limit_;
         const Vec3* __restrict x = set.x.data();
+        const Vec3* __restrict v = set.v.data();
+        const Vec3* __restrict w = set.omega.data();
         const double* __restrict radius = set.radius.data();
+        const double* __restrict mass = set.mass.data();
+        const std::uint16_t* __restrict material = set.material.data();
+        const std::size_t materials = table.materials + 1;
         std::uint8_t* __restrict touching = touching_.data();
         Vec3* __restrict spring = spring_.data();
         Vec3* __restrict force = set.force.data();
@@ -475,11 +527,13 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
         double* __restrict overlap = overlap_.data();
 
         const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
+        const BusyTimer busy(busy_seconds_);
         ThreadBatch& tb = batches_[omp_get_thread_num()];
+        PairBatch& b = tb.batch;
         int listed = 0;
         const auto flush = [&] {
-            gather_batch(set, tb, listed, table.materials + 1);
-            evaluate_pairs(tb.batch, table.pairs.data(), table.materials == 1, dt);
+            b.size = listed;
+            evaluate_pairs(b, table.pairs.data(), table.materials == 1, dt);
             apply_batch<rolling>(set, tb, table, dt);
             contacts += static_cast<std::size_t>(listed);
             listed = 0;
@@ -488,17 +542,34 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
             force[i].setZero();
             torque[i].setZero();
             overlap[i] = 0.0;
-            const Vec3 xi = x[i];
-            const double ri = radius[i];
+            const Vec3 xi = x[i], vi = v[i];
+            const double ri = radius[i], mi = mass[i];
+            const Vec3 spin_i = ri * w[i];
+            const std::size_t pair_row = material[i] * materials;
             // slots in gap order: the first beyond the limit ends the row (scan_limit())
             for (std::uint32_t s = offsets[i]; s < offsets[i + 1] && gap[s] <= limit; ++s) {
                 if (listed == PairBatch::capacity) flush();
                 const std::uint32_t j = partner[s];
+                const Vec3 d = xi - x[j];
                 const double range = ri + radius[j];
-                const bool touches = !((xi - x[j]).squaredNorm() >= range * range);
+                const double dist2 = d.squaredNorm();
+                const bool touches = !(dist2 >= range * range);
                 touching[reverse_position[s]] = touches;
-                tb.slot[listed] = s;
-                tb.owner[listed] = static_cast<std::uint32_t>(i);
+                // the law's inputs, as the scalar loop computes them; written for every slot
+                // visited (most touch, the scan stops at the drift limit) and kept if it touches
+                const int e = listed;
+                const Vec3 dv = vi - v[j];
+                const Vec3 spin = spin_i + radius[j] * w[j];
+                b.dx[e] = d.x(), b.dy[e] = d.y(), b.dz[e] = d.z();
+                b.dist2[e] = dist2;
+                b.ri[e] = ri, b.rj[e] = radius[j];
+                b.mi[e] = mi, b.mj[e] = mass[j];
+                b.vx[e] = dv.x(), b.vy[e] = dv.y(), b.vz[e] = dv.z();
+                b.wx[e] = spin.x(), b.wy[e] = spin.y(), b.wz[e] = spin.z();
+                b.sx[e] = spring[s].x(), b.sy[e] = spring[s].y(), b.sz[e] = spring[s].z();
+                b.pair_index[e] = static_cast<std::uint32_t>(pair_row + material[j]);
+                tb.slot[e] = s;
+                tb.owner[e] = static_cast<std::uint32_t>(i);
                 listed += touches;
                 // a spring outlives its contact only until the next evaluation
                 const Vec3& sp = spring[s];
@@ -509,35 +580,6 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
         if (listed > 0) flush();
     }
     contacts_ = contacts;
-}
-
-void DemStep::gather_batch(const ParticleSet& set, ThreadBatch& tb, int listed,
-                           std::size_t materials) const {
-    const std::uint32_t* __restrict partner = grid_.partner().data();
-    const Vec3* __restrict x = set.x.data();
-    const Vec3* __restrict v = set.v.data();
-    const Vec3* __restrict w = set.omega.data();
-    const double* __restrict radius = set.radius.data();
-    const double* __restrict mass = set.mass.data();
-    const std::uint16_t* __restrict material = set.material.data();
-    const Vec3* __restrict spring = spring_.data();
-    PairBatch& b = tb.batch;
-    for (int e = 0; e < listed; ++e) {
-        const std::uint32_t s = tb.slot[e], i = tb.owner[e], j = partner[s];
-        // the expressions of the scalar loop, so that the same bits go in
-        const Vec3 d = x[i] - x[j];
-        const Vec3 dv = v[i] - v[j];
-        const Vec3 spin = radius[i] * w[i] + radius[j] * w[j];
-        b.dx[e] = d.x(), b.dy[e] = d.y(), b.dz[e] = d.z();
-        b.dist2[e] = d.squaredNorm();
-        b.ri[e] = radius[i], b.rj[e] = radius[j];
-        b.mi[e] = mass[i], b.mj[e] = mass[j];
-        b.vx[e] = dv.x(), b.vy[e] = dv.y(), b.vz[e] = dv.z();
-        b.wx[e] = spin.x(), b.wy[e] = spin.y(), b.wz[e] = spin.z();
-        b.sx[e] = spring[s].x(), b.sy[e] = spring[s].y(), b.sz[e] = spring[s].z();
-        b.pair_index[e] = static_cast<std::uint32_t>(material[i] * materials + material[j]);
-    }
-    b.size = listed;
 }
 
 template <bool rolling, class Table>
@@ -694,6 +736,11 @@ void DemStep::body_load(const ParticleSet& set, std::size_t i, const BodyLoad& l
                         Vec3& torque) {
     // a_rel = f/m + R^T g - a_O - alpha x r - Omega x (Omega x r) - 2 Omega x v_rel
     // and for the spin relative to the frame: d(omega)/dt = T/I - alpha - Omega x omega
+    if (!load.rotating) {  // the same terms without the ones that are zero (bar signs of zeros)
+        force += set.mass[i] * (load.gravity - load.damping_rate * set.v[i]);
+        torque += set.inertia[i] * (-(load.damping_rate * set.omega[i]));
+        return;
+    }
     const Vec3& omega = load.angular_velocity;
     const Vec3& alpha = load.angular_acceleration;
     const Vec3& r = set.x[i];
@@ -723,6 +770,7 @@ void DemStep::per_particle_pass(ParticleSet& set, const Table& table, const Body
 #pragma omp parallel reduction(max : largest) reduction(min : bad)
     {
         const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
+        const BusyTimer busy(busy_seconds_);
         for (std::size_t i = first; i < last; ++i) {
             Vec3 f = set.force[i], t = set.torque[i];
             gather_partner_share<rolling>(set, i, f, t);
@@ -746,8 +794,10 @@ void DemStep::per_particle_pass(ParticleSet& set, const Table& table, const Body
 }
 
 bool DemStep::is_bad(const ParticleSet& set, std::size_t i) const {
-    return !set.x[i].allFinite() || !set.v[i].allFinite() || !set.omega[i].allFinite() ||
-           overlap_[i] > config_.max_overlap_fraction * set.radius[i];
+    // one test instead of nine: a sum is finite only when every term is (or overflows, which is
+    // as bad); throw_bad() then says which
+    const double sum = set.x[i].sum() + set.v[i].sum() + set.omega[i].sum();
+    return !std::isfinite(sum) | (overlap_[i] > config_.max_overlap_fraction * set.radius[i]);
 }
 
 void DemStep::check(const ParticleSet& set, Stage after) const {
@@ -761,7 +811,9 @@ void DemStep::check(const ParticleSet& set, Stage after) const {
 
 void DemStep::throw_bad(const ParticleSet& set, std::size_t bad, Stage after) const {
     const auto& x = set.x[bad];
-    if (!set.x[bad].allFinite() || !set.v[bad].allFinite() || !set.omega[bad].allFinite())
+    const bool overlapping = overlap_[bad] > config_.max_overlap_fraction * set.radius[bad];
+    if (!set.x[bad].allFinite() || !set.v[bad].allFinite() || !set.omega[bad].allFinite() ||
+        !overlapping)  // non-finite, or finite values whose sum overflows (is_bad)
         throw SimulationError(fmt::format(
             "non-finite state after stage '{}' for particle {} (x = [{}, {}, {}] m, v = [{}, "
             "{}, {}] m/s); the time step may be too large for the contact stiffness",

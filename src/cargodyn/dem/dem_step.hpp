@@ -111,6 +111,7 @@ class DemStep {
         Vec3 angular_velocity;  ///< [rad/s, tank frame]
         Vec3 angular_acceleration;
         double damping_rate;  ///< [1/s]
+        bool rotating;        ///< angular velocity or acceleration not zero
     };
     static BodyLoad body_load_of(const FrameLoads& loads, double damping_rate);
 
@@ -137,8 +138,6 @@ class DemStep {
         std::uint32_t slot[PairBatch::capacity];
         std::uint32_t owner[PairBatch::capacity];
     };
-    void gather_batch(const particles::ParticleSet& set, ThreadBatch& tb, int listed,
-                      std::size_t materials) const;
     template <bool rolling, class Table>
     void apply_batch(particles::ParticleSet& set, ThreadBatch& tb, const Table& table, double dt);
     template <bool rolling>
@@ -170,9 +169,15 @@ class DemStep {
     void sum_wall_wrench();
 
     /// The particles [first, last) of thread `t` of `threads` in the fused step: contiguous
-    /// blocks of about equal estimated work, the same in each of its loops, so that a particle's
-    /// data stays in one core's cache from loop to loop (docs/benchmarks.md).
+    /// blocks whose estimated work follows the thread's share (rebalance()), the same in each
+    /// of its loops, so that a particle's data stays in one core's cache from loop to loop
+    /// (docs/benchmarks.md). Which thread computes a particle does not change its bits.
     std::pair<std::size_t, std::size_t> block_of(int t, int threads, std::size_t n) const;
+    /// Equal shares for a new thread count.
+    void prepare_shares(int threads);
+    /// Shares of the work by the threads' measured speed: cores of one machine need not be
+    /// equally fast (a virtual machine's cores share their hosts; hybrid processors).
+    void rebalance();
     /// Gap at the build beyond which a pair cannot touch now: 2 x the largest drift since the
     /// build, plus round-off (the slots are in gap order, so pair loops stop at the first).
     double scan_limit() const;
@@ -223,6 +228,8 @@ class DemStep {
     bool clear_far_wall_history_ = false;         ///< the next wall stage empties the far histories
 
     std::vector<double> work_prefix_;  ///< estimated work of particles [0, i), from the lists
+    std::vector<double> share_;         ///< each thread's share of the work (sums to 1)
+    std::vector<double> busy_seconds_;  ///< each thread's time in the loops of this step
 
     Wrench wall_wrench_;
     double max_overlap_ = 0.0;
