@@ -72,6 +72,43 @@ TEST(NeighborGrid, TransposeListsEverySlotOnceUnderItsPartner) {
         EXPECT_EQ(g.reverse_slots()[g.reverse_position()[s]], s);
 }
 
+// SlotOrder::gap (the DEM pair loop's order): the same pairs, each row and each transpose row
+// ascending in the surface gap at the build (ties by partner / slot), gaps equal to
+// |x_i - x_j| - r_i - r_j, and find_slot() finding every pair and nothing else.
+TEST(NeighborGrid, GapOrderSortsRowsAndTransposeRowsByTheGap) {
+    const Cloud c = random_cloud(2000, 0.15, 13);
+    NeighborGrid g(Vec3::Zero(), Vec3::Constant(0.15), 0.006, 0.002);
+    g.build(c.x, c.r, NeighborGrid::SlotOrder::gap);
+    auto expected = brute_force_pairs(c.x, c.r, 0.002);
+    std::sort(expected.begin(), expected.end());
+    ASSERT_EQ(grid_pairs(g), expected);
+    ASSERT_EQ(g.gap().size(), g.pair_count());
+    ASSERT_EQ(g.reverse_gap().size(), g.pair_count());
+    for (std::uint32_t i = 0; i < c.x.size(); ++i)
+        for (auto s = g.offsets()[i]; s < g.offsets()[i + 1]; ++s) {
+            const std::uint32_t j = g.partner()[s];
+            EXPECT_NEAR(g.gap()[s], (c.x[i] - c.x[j]).norm() - c.r[i] - c.r[j], 1e-15);
+            EXPECT_EQ(g.find_slot(i, j), s);
+            if (s > g.offsets()[i]) {
+                EXPECT_TRUE(g.gap()[s - 1] < g.gap()[s] ||
+                            (g.gap()[s - 1] == g.gap()[s] && g.partner()[s - 1] < j));
+            }
+        }
+    for (std::size_t j = 0; j < c.x.size(); ++j)
+        for (auto k = g.reverse_offsets()[j]; k < g.reverse_offsets()[j + 1]; ++k) {
+            const auto s = g.reverse_slots()[k];
+            EXPECT_EQ(g.partner()[s], j);
+            EXPECT_EQ(g.reverse_position()[s], k);
+            EXPECT_EQ(g.reverse_gap()[k], g.gap()[s]);
+            if (k > g.reverse_offsets()[j]) {
+                EXPECT_LE(g.reverse_gap()[k - 1], g.reverse_gap()[k]);
+            }
+        }
+    EXPECT_EQ(g.find_slot(0, 0), g.pair_count()) << "no pair of a particle with itself";
+    g.build(c.x, c.r);  // back to partner order: no gaps kept
+    EXPECT_TRUE(g.gap().empty());
+}
+
 TEST(NeighborGrid, RebuildIsNeededOnlyAfterHalfTheSkin) {
     Cloud c = random_cloud(100, 0.1, 5);
     NeighborGrid g(Vec3::Zero(), Vec3::Constant(0.1), 0.006, 0.002);
