@@ -256,7 +256,8 @@ void DemStep::rebuild_list(const ParticleSet& set, std::span<const Vec3> x,
                            const std::vector<PairHistoryEntry>& history) {
     grid_.build(x, set.radius, particles::NeighborGrid::SlotOrder::gap);
     x_at_build_.assign(x.begin(), x.end());
-    // zero when the list is built at the current positions; after restore() the drift since
+    // zero when the list is built at the current positions; after restore(), the drift since
+    // the checkpoint's build
     max_drift2_ = 0.0;
     for (std::size_t i = 0; i < set.size(); ++i)
         max_drift2_ = std::max(max_drift2_, (set.x[i] - x[i]).squaredNorm());
@@ -507,7 +508,9 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
     // stores the partners' in slot order, as the scalar loop does
 #pragma omp parallel reduction(+ : contacts)
     {
-        // local copies: the compiler then knows that the stores below do not change them
+        // local copies: the compiler then knows that the stores below do not change what
+        // these read (restrict only where nothing else writes during the loop: apply_batch()
+        // writes the springs, forces and overlaps)
         const std::uint32_t* __restrict offsets = grid_.offsets().data();
         const std::uint32_t* __restrict partner = grid_.partner().data();
         const std::uint32_t* __restrict reverse_position = grid_.reverse_position().data();
@@ -521,10 +524,10 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
         const std::uint16_t* __restrict material = set.material.data();
         const std::size_t materials = table.materials + 1;
         std::uint8_t* __restrict touching = touching_.data();
-        Vec3* __restrict spring = spring_.data();
-        Vec3* __restrict force = set.force.data();
-        Vec3* __restrict torque = set.torque.data();
-        double* __restrict overlap = overlap_.data();
+        Vec3* spring = spring_.data();
+        Vec3* force = set.force.data();
+        Vec3* torque = set.torque.data();
+        double* overlap = overlap_.data();
 
         const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
         const BusyTimer busy(busy_seconds_);

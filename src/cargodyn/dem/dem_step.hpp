@@ -11,7 +11,9 @@
 // step (the default) runs it as one pass: three parallel loops, and barriers, per step instead of
 // eight, and each particle's data read once while it is in cache (docs/benchmarks.md). Wall
 // queries use a per-particle list of the triangles within radius + skin, made at each
-// neighbour-list rebuild (the wall's Verlet list).
+// neighbour-list rebuild (the wall's Verlet list). The rows of the half list and of its transpose
+// are in gap order, so the pair loops stop at the first slot beyond the drift limit
+// (scan_limit()), and the law runs over batches of touching slots in SIMD (pair_batch.hpp).
 #pragma once
 
 #include "cargodyn/core/rigid_motion.hpp"
