@@ -2,6 +2,8 @@
 // each lane rounds as the scalar loop does, and sqrt needs no errno call, so it vectorises.
 #include "cargodyn/dem/pair_batch.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace cargodyn::dem {
@@ -78,28 +80,94 @@ template <class Law, bool uniform>
 
 }  // namespace
 
-// one copy per instruction set, picked at load time (GCC function multiversioning)
+// one copy per instruction set; the law is inlined into each, so each is vectorised for its set
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define CARGODYN_SIMD_CLONES [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]]
+#define CARGODYN_TARGET(arch) [[gnu::target(arch)]]
+#define CARGODYN_HAVE_LEVELS 1
 #else
-#define CARGODYN_SIMD_CLONES
+#define CARGODYN_TARGET(arch)
+#define CARGODYN_HAVE_LEVELS 0
 #endif
 
-CARGODYN_SIMD_CLONES
-void evaluate_pairs(PairBatch& batch, const HertzMindlin::Pair* table, bool uniform, double dt) {
-    if (uniform)
-        evaluate_all<HertzMindlin, true>(batch, table, dt);
-    else
-        evaluate_all<HertzMindlin, false>(batch, table, dt);
+namespace {
+
+template <class Law>
+using Kernel = void (*)(PairBatch&, const typename Law::Pair*, bool, double);
+
+template <class Law>
+void run_baseline(PairBatch& b, const typename Law::Pair* table, bool uniform, double dt) {
+    uniform ? evaluate_all<Law, true>(b, table, dt) : evaluate_all<Law, false>(b, table, dt);
+}
+template <class Law>
+CARGODYN_TARGET("arch=x86-64-v3")
+void run_avx2(PairBatch& b, const typename Law::Pair* table, bool uniform, double dt) {
+    uniform ? evaluate_all<Law, true>(b, table, dt) : evaluate_all<Law, false>(b, table, dt);
+}
+template <class Law>
+CARGODYN_TARGET("arch=x86-64-v4")
+void run_avx512(PairBatch& b, const typename Law::Pair* table, bool uniform, double dt) {
+    uniform ? evaluate_all<Law, true>(b, table, dt) : evaluate_all<Law, false>(b, table, dt);
 }
 
-CARGODYN_SIMD_CLONES
+SimdLevel detect() {
+#if CARGODYN_HAVE_LEVELS
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("x86-64-v4")) return SimdLevel::avx512;
+    if (__builtin_cpu_supports("x86-64-v3")) return SimdLevel::avx2;
+#endif
+    return SimdLevel::baseline;
+}
+
+std::atomic<SimdLevel>& level() {
+    static std::atomic<SimdLevel> chosen{detect()};
+    return chosen;
+}
+
+template <class Law>
+Kernel<Law> kernel() {
+    switch (level().load(std::memory_order_relaxed)) {
+        case SimdLevel::avx512:
+            return run_avx512<Law>;
+        case SimdLevel::avx2:
+            return run_avx2<Law>;
+        case SimdLevel::baseline:
+            break;
+    }
+    return run_baseline<Law>;
+}
+
+}  // namespace
+
+SimdLevel best_simd_level() {
+    static const SimdLevel best = detect();
+    return best;
+}
+
+SimdLevel simd_level() { return level().load(); }
+
+void set_simd_level(SimdLevel wanted) {
+    level().store(std::min(wanted, best_simd_level()));
+}
+
+const char* simd_level_name(SimdLevel l) {
+    switch (l) {
+        case SimdLevel::avx512:
+            return "x86-64-v4 (AVX-512)";
+        case SimdLevel::avx2:
+            return "x86-64-v3 (AVX2)";
+        case SimdLevel::baseline:
+            break;
+    }
+    return "baseline";
+}
+
+void evaluate_pairs(PairBatch& batch, const HertzMindlin::Pair* table, bool uniform, double dt) {
+    kernel<HertzMindlin>()(batch, table, uniform, dt);
+}
+
 void evaluate_pairs(PairBatch& batch, const LinearSpringDashpot::Pair* table, bool uniform,
                     double dt) {
-    if (uniform)
-        evaluate_all<LinearSpringDashpot, true>(batch, table, dt);
-    else
-        evaluate_all<LinearSpringDashpot, false>(batch, table, dt);
+    kernel<LinearSpringDashpot>()(batch, table, uniform, dt);
 }
 
 }  // namespace cargodyn::dem

@@ -1,5 +1,6 @@
 // The contact law over a batch of touching pair slots at once, component by component, so that
-// the compiler runs it in SIMD registers (AVX-512, AVX2 or SSE2, chosen when the program starts).
+// the compiler runs it in SIMD registers (AVX-512 or AVX2 where the processor has them, chosen
+// when the program starts; the baseline copy for any x86-64).
 //
 // Design note: the scalar pair loop of DemStep evaluated one slot at a time with a branch on
 // "touching" that the processor mispredicts about every other slot, and its arithmetic ran one
@@ -42,6 +43,15 @@ struct PairBatch {
 
     int size = 0;
 };
+
+/// The instruction sets the law is built for; the best one the processor has is used unless a
+/// test asks for a lower one.
+enum class SimdLevel { baseline, avx2, avx512 };
+SimdLevel best_simd_level();
+SimdLevel simd_level();
+/// Use `level`, or the best the processor has if that is lower (tests run each in turn).
+void set_simd_level(SimdLevel level);
+const char* simd_level_name(SimdLevel level);
 
 /// Evaluate the law for entries [0, size) of `batch`: springs advanced, forces out. `table` is
 /// the law's pair table; `uniform` says every entry uses table[0] (one material), otherwise
