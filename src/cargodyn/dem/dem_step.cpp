@@ -236,8 +236,7 @@ bool DemStep::kick_drift_and_test(ParticleSet& set, double dt) {
         }
     }
     max_drift2_ = std::max(max_drift2_, drift2);
-    // as NeighborGrid::moved_too_far
-    return drift2 > 0.25 * grid_.skin() * grid_.skin();
+    return drift2 > grid_.rebuild_drift2();
 }
 
 void DemStep::update_neighbors(ParticleSet& set) {

@@ -6,6 +6,16 @@
 #include <atomic>
 #include <cmath>
 
+// one copy of the law per instruction set (run_avx512, run_avx2, run_baseline below); the law is
+// inlined into each, so each is vectorised for its set
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define CARGODYN_TARGET(arch) [[gnu::target(arch)]]
+#define CARGODYN_HAVE_LEVELS 1
+#else
+#define CARGODYN_TARGET(arch)
+#define CARGODYN_HAVE_LEVELS 0
+#endif
+
 namespace cargodyn::dem {
 namespace {
 
@@ -77,19 +87,6 @@ template <class Law, bool uniform>
         b.overlap[e] = overlap;
     }
 }
-
-}  // namespace
-
-// one copy per instruction set; the law is inlined into each, so each is vectorised for its set
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define CARGODYN_TARGET(arch) [[gnu::target(arch)]]
-#define CARGODYN_HAVE_LEVELS 1
-#else
-#define CARGODYN_TARGET(arch)
-#define CARGODYN_HAVE_LEVELS 0
-#endif
-
-namespace {
 
 template <class Law>
 using Kernel = void (*)(PairBatch&, const typename Law::Pair*, bool, double);

@@ -30,8 +30,10 @@ public:
     /// built_for(n) first, then moved_too_far(i, x_i) for each particle.
     bool built_for(std::size_t n) const { return x_at_build_.size() == n; }
     bool moved_too_far(std::size_t i, const Vec3& x) const {
-        return (x - x_at_build_[i]).squaredNorm() > 0.25 * skin_ * skin_;
+        return (x - x_at_build_[i]).squaredNorm() > rebuild_drift2();
     }
+    /// The squared drift since the build beyond which the list must be rebuilt: (skin / 2)^2.
+    double rebuild_drift2() const { return 0.25 * skin_ * skin_; }
     /// Particle order by cell (for sort_by_cell before build): order[k] = old index.
     std::vector<std::uint32_t> cell_order(std::span<const Vec3> x) const;
     /// How the slots of a row are ordered: by partner index, or by the gap between the two
