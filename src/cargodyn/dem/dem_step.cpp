@@ -226,8 +226,9 @@ bool DemStep::kick_drift_and_test(ParticleSet& set, double dt) {
     double drift2 = 0.0;
 #pragma omp parallel reduction(max : drift2)
     {
-        const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
-        const BusyTimer busy(busy_seconds_);
+        const auto [first, last] =
+            block_of(Loop::kick_drift, omp_get_thread_num(), omp_get_num_threads(), n);
+        const BusyTimer busy(balance(Loop::kick_drift).busy_seconds);
         for (std::size_t i = first; i < last; ++i) {
             set.v[i] += (0.5 * dt / set.mass[i]) * set.force[i];
             set.omega[i] += (0.5 * dt / set.inertia[i]) * set.torque[i];
@@ -328,17 +329,22 @@ void DemStep::build_wall_candidates(const ParticleSet& set, std::span<const Vec3
 }
 
 void DemStep::estimate_work(std::size_t n) {
-    // per particle: its own share of the pass, its pair slots (the law), the slots it gathers
-    // and its wall triangles; the weights are rough, read off the stage profile, not fitted
+    // per particle and loop: the kick is the same for all; the pair loop runs the particle's
+    // row; the per-particle pass its own update, the slots it gathers and its wall triangles.
+    // The weights are rough, read off the stage profile, not fitted: rebalance() corrects them.
     const auto offsets = grid_.offsets();
     const auto reverse_offsets = grid_.reverse_offsets();
-    work_prefix_.assign(n + 1, 0.0);
+    for (LoopBalance& b : balance_) b.work_prefix.assign(n + 1, 0.0);
+    auto& kick = balance(Loop::kick_drift).work_prefix;
+    auto& pairs = balance(Loop::pairs).work_prefix;
+    auto& pass = balance(Loop::per_particle).work_prefix;
     for (std::size_t i = 0; i < n; ++i) {
-        double w = 2.0 + (offsets[i + 1] - offsets[i]) +
-                   0.5 * (reverse_offsets[i + 1] - reverse_offsets[i]);
+        kick[i + 1] = kick[i] + 1.0;
+        pairs[i + 1] = pairs[i] + 1.0 + (offsets[i + 1] - offsets[i]);
+        double w = 2.0 + 0.5 * (reverse_offsets[i + 1] - reverse_offsets[i]);
         if (const std::uint32_t k = wall_index_[i]; k != far_from_walls)
             w += 2.0 + 2.0 * (wall_candidate_start_[k + 1] - wall_candidate_start_[k]);
-        work_prefix_[i + 1] = work_prefix_[i] + w;
+        pass[i + 1] = pass[i] + w;
     }
 }
 
@@ -348,44 +354,54 @@ double DemStep::scan_limit() const {
     return 2.0 * std::sqrt(max_drift2_) + 1e-9 * grid_.skin();
 }
 
-std::pair<std::size_t, std::size_t> DemStep::block_of(int t, int threads, std::size_t n) const {
-    if (work_prefix_.size() != n + 1) return {n * t / threads, n * (t + 1) / threads};
-    const bool shared = share_.size() == static_cast<std::size_t>(threads);
-    const double total = work_prefix_.back();
+std::pair<std::size_t, std::size_t> DemStep::block_of(Loop loop, int t, int threads,
+                                                      std::size_t n) const {
+    const LoopBalance& b = balance_[static_cast<int>(loop)];
+    if (b.work_prefix.size() != n + 1) return {n * t / threads, n * (t + 1) / threads};
+    const bool shared = b.share.size() == static_cast<std::size_t>(threads);
+    const double total = b.work_prefix.back();
     const auto bound = [&](int k) -> std::size_t {
         if (k == 0) return 0;
         if (k == threads) return n;
         double before = 0.0;  // the work of threads [0, k)
-        for (int q = 0; q < k; ++q) before += shared ? share_[q] : 1.0 / threads;
-        const auto it = std::lower_bound(work_prefix_.begin(), work_prefix_.end(), total * before);
-        return static_cast<std::size_t>(it - work_prefix_.begin());
+        for (int q = 0; q < k; ++q) before += shared ? b.share[q] : 1.0 / threads;
+        const auto it =
+            std::lower_bound(b.work_prefix.begin(), b.work_prefix.end(), total * before);
+        return static_cast<std::size_t>(it - b.work_prefix.begin());
     };
     return {bound(t), bound(t + 1)};
 }
 
 void DemStep::prepare_shares(int threads) {
-    if (share_.size() == static_cast<std::size_t>(threads)) return;
-    share_.assign(threads, 1.0 / threads);
-    busy_seconds_.assign(threads, 0.0);
+    for (LoopBalance& b : balance_) {
+        if (b.share.size() == static_cast<std::size_t>(threads)) continue;
+        b.share.assign(threads, 1.0 / threads);
+        b.busy_seconds.assign(threads, 0.0);
+    }
 }
 
 void DemStep::rebalance() {
     // each thread's speed is its share of the work over its busy time; move the shares a part
     // of the way towards the speeds so that one noisy step does not swing them
-    const std::size_t threads = share_.size();
-    double total_speed = 0.0;
-    for (std::size_t t = 0; t < threads; ++t) {
-        if (!(busy_seconds_[t] > 0.0)) return busy_seconds_.assign(threads, 0.0);
-        total_speed += share_[t] / busy_seconds_[t];
+    for (LoopBalance& b : balance_) {
+        const std::size_t threads = b.share.size();
+        double total_speed = 0.0;
+        bool timed = true;
+        for (std::size_t t = 0; t < threads; ++t) {
+            timed = timed && b.busy_seconds[t] > 0.0;
+            if (timed) total_speed += b.share[t] / b.busy_seconds[t];
+        }
+        if (timed)
+            for (std::size_t t = 0; t < threads; ++t) {
+                const double target = b.share[t] / b.busy_seconds[t] / total_speed;
+                b.share[t] =
+                    std::clamp(0.8 * b.share[t] + 0.2 * target, 0.25 / threads, 4.0 / threads);
+            }
+        double sum = 0.0;
+        for (const double x : b.share) sum += x;
+        for (double& x : b.share) x /= sum;
+        b.busy_seconds.assign(threads, 0.0);
     }
-    for (std::size_t t = 0; t < threads; ++t) {
-        const double target = share_[t] / busy_seconds_[t] / total_speed;
-        share_[t] = std::clamp(0.8 * share_[t] + 0.2 * target, 0.25 / threads, 4.0 / threads);
-    }
-    double sum = 0.0;
-    for (const double x : share_) sum += x;
-    for (double& x : share_) x /= sum;
-    busy_seconds_.assign(threads, 0.0);
 }
 
 std::vector<PairHistoryEntry> DemStep::pair_history(const ParticleSet& set) const {
@@ -437,8 +453,9 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
     // reads it in sequence (measured faster than storing by slot: docs/benchmarks.md)
 #pragma omp parallel reduction(+ : contacts)
     {
-        const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
-        const BusyTimer busy(busy_seconds_);
+        const auto [first, last] =
+            block_of(Loop::pairs, omp_get_thread_num(), omp_get_num_threads(), n);
+        const BusyTimer busy(balance(Loop::pairs).busy_seconds);
         for (std::size_t i = first; i < last; ++i) {
             double largest = 0.0;
             Vec3 f = Vec3::Zero(), t = Vec3::Zero();
@@ -528,8 +545,9 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
         Vec3* torque = set.torque.data();
         double* overlap = overlap_.data();
 
-        const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
-        const BusyTimer busy(busy_seconds_);
+        const auto [first, last] =
+            block_of(Loop::pairs, omp_get_thread_num(), omp_get_num_threads(), n);
+        const BusyTimer busy(balance(Loop::pairs).busy_seconds);
         ThreadBatch& tb = batches_[omp_get_thread_num()];
         PairBatch& b = tb.batch;
         int listed = 0;
@@ -642,6 +660,18 @@ void DemStep::gather_pair_forces(ParticleSet& set) {
     }
 }
 
+void DemStep::prefetch_wall_history(const ParticleSet& set, std::uint32_t k) const {
+    // the particles near a wall are a few apart in the order (one in three in a shallow bed
+    // sorted along its length), too irregular for the hardware prefetcher, and the history is
+    // the first thing wall_contacts() reads: its load stalled a third of the wall stage
+    // (docs/benchmarks.md). Fetch the history of the one `ahead` places on, both cache lines.
+    constexpr std::uint32_t ahead = 4;
+    if (k + ahead >= near_wall_list_.size()) return;
+    const auto* h = reinterpret_cast<const char*>(&set.wall_history[near_wall_list_[k + ahead]]);
+    __builtin_prefetch(h);
+    __builtin_prefetch(h + sizeof(particles::WallHistory) - 1);
+}
+
 template <class Law, class Table>
 void DemStep::wall_contacts(ParticleSet& set, const Table& table, std::uint32_t i, std::uint32_t k,
                             double dt, Vec3& force, Vec3& torque) {
@@ -714,6 +744,7 @@ void DemStep::add_wall_forces(ParticleSet& set, const Table& table, double dt) {
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::size_t k = 0; k < m; ++k) {
         const std::uint32_t i = near_wall_list_[k];
+        prefetch_wall_history(set, static_cast<std::uint32_t>(k));
         wall_contacts<Law>(set, table, i, static_cast<std::uint32_t>(k), dt, set.force[i],
                            set.torque[i]);
     }
@@ -771,14 +802,16 @@ void DemStep::per_particle_pass(ParticleSet& set, const Table& table, const Body
     // add_body_forces, integrate_velocity_half and check, one particle at a time
 #pragma omp parallel reduction(max : largest) reduction(min : bad)
     {
-        const auto [first, last] = block_of(omp_get_thread_num(), omp_get_num_threads(), n);
-        const BusyTimer busy(busy_seconds_);
+        const auto [first, last] =
+            block_of(Loop::per_particle, omp_get_thread_num(), omp_get_num_threads(), n);
+        const BusyTimer busy(balance(Loop::per_particle).busy_seconds);
         for (std::size_t i = first; i < last; ++i) {
             Vec3 f = set.force[i], t = set.torque[i];
             gather_partner_share<rolling>(set, i, f, t);
-            if (const std::uint32_t k = wall_index_[i]; k != far_from_walls)
+            if (const std::uint32_t k = wall_index_[i]; k != far_from_walls) {
+                prefetch_wall_history(set, k);
                 wall_contacts<Law>(set, table, static_cast<std::uint32_t>(i), k, dt, f, t);
-            else if (clear_far_history)
+            } else if (clear_far_history)
                 set.wall_history[i].count = 0;
             body_load(set, i, load, f, t);
             set.force[i] = f;

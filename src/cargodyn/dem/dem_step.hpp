@@ -160,6 +160,7 @@ class DemStep {
     template <bool rolling>
     void gather_partner_share(const particles::ParticleSet& set, std::size_t i, Vec3& force,
                               Vec3& torque) const;
+    void prefetch_wall_history(const particles::ParticleSet& set, std::uint32_t k) const;
     template <class Law, class Table>
     void wall_contacts(particles::ParticleSet& set, const Table& table, std::uint32_t i,
                        std::uint32_t k, double dt, Vec3& force, Vec3& torque);
@@ -170,15 +171,22 @@ class DemStep {
                                 Stage after) const;
     void sum_wall_wrench();
 
-    /// The particles [first, last) of thread `t` of `threads` in the fused step: contiguous
-    /// blocks whose estimated work follows the thread's share (rebalance()), the same in each
-    /// of its loops, so that a particle's data stays in one core's cache from loop to loop
-    /// (docs/benchmarks.md). Which thread computes a particle does not change its bits.
-    std::pair<std::size_t, std::size_t> block_of(int t, int threads, std::size_t n) const;
+    /// The fused step's parallel loops, each with its own partition of the particles.
+    enum class Loop { kick_drift, pairs, per_particle, count };
+    /// The particles [first, last) of thread `t` of `threads` in `loop`: contiguous blocks whose
+    /// estimated work in that loop follows the thread's share of it (rebalance()). The loops
+    /// weigh a particle differently (the kick is the same for all, the pair loop follows the
+    /// row, the per-particle pass the walls), so one partition for all three left each loop
+    /// unbalanced (docs/benchmarks.md); blocks stay contiguous, so most of a particle's data
+    /// stays in one core's cache from loop to loop. Which thread computes a particle does not
+    /// change its bits.
+    std::pair<std::size_t, std::size_t> block_of(Loop loop, int t, int threads,
+                                                 std::size_t n) const;
     /// Equal shares for a new thread count.
     void prepare_shares(int threads);
-    /// Shares of the work by the threads' measured speed: cores of one machine need not be
-    /// equally fast (a virtual machine's cores share their hosts; hybrid processors).
+    /// Shares of each loop's work by the threads' measured speed in it: cores of one machine
+    /// need not be equally fast (a virtual machine's cores share their hosts; hybrid
+    /// processors), and the work estimate is rough.
     void rebalance();
     /// Gap at the build beyond which a pair cannot touch now: 2 x the largest drift since the
     /// build, plus round-off (the slots are in gap order, so pair loops stop at the first).
@@ -229,9 +237,14 @@ class DemStep {
     std::vector<std::uint32_t> wall_candidates_;  ///< triangles within radius + skin at rebuild
     bool clear_far_wall_history_ = false;         ///< the next wall stage empties the far histories
 
-    std::vector<double> work_prefix_;  ///< estimated work of particles [0, i), from the lists
-    std::vector<double> share_;         ///< each thread's share of the work (sums to 1)
-    std::vector<double> busy_seconds_;  ///< each thread's time in the loops of this step
+    /// How one loop's work is split among the threads.
+    struct LoopBalance {
+        std::vector<double> work_prefix;   ///< estimated work of particles [0, i), from the lists
+        std::vector<double> share;         ///< each thread's share of the work (sums to 1)
+        std::vector<double> busy_seconds;  ///< each thread's time in the loop this step
+    };
+    std::array<LoopBalance, static_cast<int>(Loop::count)> balance_;
+    LoopBalance& balance(Loop loop) { return balance_[static_cast<int>(loop)]; }
 
     Wrench wall_wrench_;
     double max_overlap_ = 0.0;

@@ -28,7 +28,9 @@ std::array<int, 3> NeighborGrid::cell_of(const Vec3& p) const {
 }
 
 std::size_t NeighborGrid::cell_index(const std::array<int, 3>& c) const {
-    return (static_cast<std::size_t>(c[2]) * dims_[1] + c[1]) * dims_[0] + c[0];
+    return (static_cast<std::size_t>(c[axes_[0]]) * dims_[axes_[1]] + c[axes_[1]]) *
+               dims_[axes_[2]] +
+           c[axes_[2]];
 }
 
 bool NeighborGrid::needs_rebuild(std::span<const Vec3> x) const {
@@ -40,7 +42,25 @@ bool NeighborGrid::needs_rebuild(std::span<const Vec3> x) const {
     return moved;
 }
 
+void NeighborGrid::choose_axes(std::span<const Vec3> x) {
+    // the axis the particles span the most cells along varies slowest, the one they span the
+    // fewest fastest: a cell's neighbours along the slow axis are then the fewest particles
+    // away in the order, so the pair loops read partners that are still in cache (a bed in a
+    // long tank: along its length, not its height; docs/benchmarks.md)
+    std::array<int, 3> lo{dims_}, hi{-1, -1, -1};
+    for (const Vec3& p : x) {
+        const auto c = cell_of(p);
+        for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], c[d]), hi[d] = std::max(hi[d], c[d]);
+    }
+    axes_ = {2, 1, 0};
+    if (x.empty()) return;
+    // stable: ties keep z slowest, x fastest
+    std::stable_sort(axes_.begin(), axes_.end(),
+                     [&](int a, int b) { return hi[a] - lo[a] > hi[b] - lo[b]; });
+}
+
 void NeighborGrid::bin(std::span<const Vec3> x) {
+    choose_axes(x);
     const std::size_t cells = cell_start_.size() - 1;
     std::vector<std::uint32_t> cell(x.size());
     std::fill(cell_start_.begin(), cell_start_.end(), 0);

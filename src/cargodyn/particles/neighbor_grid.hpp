@@ -74,6 +74,7 @@ private:
     std::array<int, 3> cell_of(const Vec3& p) const;
     std::size_t cell_index(const std::array<int, 3>& c) const;
     void bin(std::span<const Vec3> x);
+    void choose_axes(std::span<const Vec3> x);
     void order_rows_by_gap(std::span<const Vec3> x, std::span<const double> radius);
     void order_reverse_rows_by_gap();
 
@@ -81,6 +82,8 @@ private:
     double cell_size_;
     double skin_;
     std::array<int, 3> dims_;
+    /// Axes from the slowest-varying cell index to the fastest (bin() chooses them).
+    std::array<int, 3> axes_{2, 1, 0};
     std::vector<std::uint32_t> cell_start_;      // CSR over cells, size cells + 1
     std::vector<std::uint32_t> cell_particles_;  // particle indices ordered by cell
     std::vector<std::uint32_t> offsets_, partner_, owner_;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace cargodyn::particles {
@@ -126,6 +127,25 @@ TEST(NeighborGrid, CellOrderIsAPermutation) {
     auto order = g.cell_order(c.x);
     std::sort(order.begin(), order.end());
     for (std::uint32_t i = 0; i < order.size(); ++i) EXPECT_EQ(order[i], i);
+}
+
+TEST(NeighborGrid, CellOrderRunsAlongTheLongestExtentOfTheParticlesSlowest) {
+    // a shallow bed in a cubic domain: 0.3 m long (x), 0.1 m wide (y), 0.02 m high (z). The
+    // order must be x slowest, z fastest whatever the domain's own shape, so the cell index
+    // along x never decreases and, within one x cell, the index along y never does.
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> ux(0.0, 0.3), uy(0.0, 0.1), uz(0.0, 0.02);
+    std::vector<Vec3> x;
+    for (int i = 0; i < 2000; ++i) x.emplace_back(ux(rng), uy(rng), uz(rng));
+    NeighborGrid g(Vec3::Zero(), Vec3::Constant(0.3), 0.004, 0.002);
+    const double h = g.cell_size();
+    const auto cell = [&](const Vec3& p, int d) { return static_cast<int>(std::floor(p[d] / h)); };
+    const auto order = g.cell_order(x);
+    for (std::size_t k = 1; k < order.size(); ++k) {
+        const Vec3 &a = x[order[k - 1]], &b = x[order[k]];
+        ASSERT_LE(cell(a, 0), cell(b, 0)) << "at " << k;
+        if (cell(a, 0) == cell(b, 0)) ASSERT_LE(cell(a, 1), cell(b, 1)) << "at " << k;
+    }
 }
 
 }  // namespace
