@@ -602,13 +602,25 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
     contacts_ = contacts;
 }
 
+void DemStep::prefetch_result(std::uint32_t k) {
+    const auto* p = reinterpret_cast<const char*>(&pair_[k]);
+    __builtin_prefetch(p, 1);
+    __builtin_prefetch(p + sizeof(PairResult) - 1, 1);
+}
+
 template <bool rolling, class Table>
 void DemStep::apply_batch(ParticleSet& set, ThreadBatch& tb, const Table& table, double dt) {
     const PairBatch& b = tb.batch;
     const auto partner = grid_.partner();
     const auto reverse_position = grid_.reverse_position();
+    // the partner's share goes to its transpose position, scattered over the partners' rows
+    // and rarely in cache: ask for the line a few entries ahead (the store stalled otherwise)
+    constexpr int ahead = 8;
+    for (int e = 0; e < std::min(ahead, b.size); ++e)
+        prefetch_result(reverse_position[tb.slot[e]]);
     // entries are in slot order, so each owner sums its slots in the scalar loop's order
     for (int e = 0; e < b.size; ++e) {
+        if (e + ahead < b.size) prefetch_result(reverse_position[tb.slot[e + ahead]]);
         const std::uint32_t s = tb.slot[e], i = tb.owner[e];
         const std::uint32_t k = reverse_position[s];
         const PairResult result{Vec3(b.fx[e], b.fy[e], b.fz[e]), Vec3(b.ax[e], b.ay[e], b.az[e])};

@@ -140,6 +140,8 @@ class DemStep {
         std::uint32_t slot[PairBatch::capacity];
         std::uint32_t owner[PairBatch::capacity];
     };
+    /// Fetch the line(s) of pair_[k] for writing.
+    void prefetch_result(std::uint32_t k);
     template <bool rolling, class Table>
     void apply_batch(particles::ParticleSet& set, ThreadBatch& tb, const Table& table, double dt);
     template <bool rolling>
