@@ -105,6 +105,12 @@ void time_bed(benchmark::State& state, int particles_k, int threads, bool staged
     omp_set_num_threads(threads);
     auto bed = settled_bed(layers, settle_steps, staged);
     const auto rest = [](double) { return TankMotion{}; };
+    // untimed until the first neighbour-list rebuild after the restore: a restart keeps the
+    // checkpoint's particle order (bit-for-bit restarts), the rebuild re-sorts by cell, as
+    // every later rebuild of a run does
+    const std::size_t builds = bed.dem().neighbors().build_count();
+    for (int k = 0; k < 100 && bed.dem().neighbors().build_count() == builds; ++k)
+        bed.advance(bed.time() + 50 * 1e-5, rest);
     const double n = static_cast<double>(bed.particles().size());
     double seconds = 0.0, particle_steps = 0.0;
     for (auto _ : state) {
