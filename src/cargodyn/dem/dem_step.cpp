@@ -645,7 +645,7 @@ void DemStep::apply_batch(ParticleSet& set, ThreadBatch& tb, const Table& table,
 }
 
 template <bool rolling>
-void DemStep::gather_partner_share(const ParticleSet& set, std::size_t i, Vec3& force,
+[[gnu::always_inline]] inline void DemStep::gather_partner_share(const ParticleSet& set, std::size_t i, Vec3& force,
                                    Vec3& torque) const {
     // the partner's share, -F, in a fixed order; the torque of the tangential force is
     // -(n x F_t) times the particle's own radius on both sides
@@ -777,7 +777,7 @@ void DemStep::sum_wall_wrench() {
     wall_wrench_ = w;
 }
 
-void DemStep::body_load(const ParticleSet& set, std::size_t i, const BodyLoad& load, Vec3& force,
+[[gnu::always_inline]] inline void DemStep::body_load(const ParticleSet& set, std::size_t i, const BodyLoad& load, Vec3& force,
                         Vec3& torque) {
     // a_rel = f/m + R^T g - a_O - alpha x r - Omega x (Omega x r) - 2 Omega x v_rel
     // and for the spin relative to the frame: d(omega)/dt = T/I - alpha - Omega x omega
