@@ -645,8 +645,9 @@ void DemStep::apply_batch(ParticleSet& set, ThreadBatch& tb, const Table& table,
 }
 
 template <bool rolling>
-[[gnu::always_inline]] inline void DemStep::gather_partner_share(const ParticleSet& set, std::size_t i, Vec3& force,
-                                   Vec3& torque) const {
+[[gnu::always_inline]] inline void DemStep::gather_partner_share(const ParticleSet& set,
+                                                                std::size_t i, Vec3& force,
+                                                                Vec3& torque) const {
     // the partner's share, -F, in a fixed order; the torque of the tangential force is
     // -(n x F_t) times the particle's own radius on both sides
     const auto reverse_offsets = grid_.reverse_offsets();
@@ -675,7 +676,7 @@ void DemStep::gather_pair_forces(ParticleSet& set) {
 void DemStep::prefetch_wall_history(const ParticleSet& set, std::uint32_t k) const {
     // the particles near a wall are a few apart in the order (one in three in a shallow bed
     // sorted along its length), too irregular for the hardware prefetcher, and the history is
-    // the first thing wall_contacts() reads: its load stalled a third of the wall stage
+    // the first thing wall_contacts() reads: its load took half of wall_contacts()' samples
     // (docs/benchmarks.md). Fetch the history of the one `ahead` places on, both cache lines.
     constexpr std::uint32_t ahead = 4;
     if (k + ahead >= near_wall_list_.size()) return;
@@ -777,8 +778,9 @@ void DemStep::sum_wall_wrench() {
     wall_wrench_ = w;
 }
 
-[[gnu::always_inline]] inline void DemStep::body_load(const ParticleSet& set, std::size_t i, const BodyLoad& load, Vec3& force,
-                        Vec3& torque) {
+[[gnu::always_inline]] inline void DemStep::body_load(const ParticleSet& set, std::size_t i,
+                                                     const BodyLoad& load, Vec3& force,
+                                                     Vec3& torque) {
     // a_rel = f/m + R^T g - a_O - alpha x r - Omega x (Omega x r) - 2 Omega x v_rel
     // and for the spin relative to the frame: d(omega)/dt = T/I - alpha - Omega x omega
     if (!load.rotating) {  // the same terms without the ones that are zero (bar signs of zeros)
