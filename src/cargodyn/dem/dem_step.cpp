@@ -182,13 +182,10 @@ void DemStep::compute_forces(ParticleSet& set, const FrameLoads& loads, double d
             using Law = typename LawOf<std::decay_t<decltype(table)>>::type;
             {
                 StageTimer t(stage_seconds_, Stage::pair_forces);
-                if (has_rolling_) {
+                if (has_rolling_)
                     add_pair_forces<Law, true>(set, table, dt);
-                    gather_pair_forces<true>(set);
-                } else {
+                else
                     add_pair_forces<Law, false>(set, table, dt);
-                    gather_pair_forces<false>(set);
-                }
             }
             StageTimer t(stage_seconds_, Stage::wall_forces);
             add_wall_forces<Law>(set, table, dt);
@@ -263,9 +260,6 @@ void DemStep::rebuild_list(const ParticleSet& set, std::span<const Vec3> x,
         max_drift2_ = std::max(max_drift2_, (set.x[i] - x[i]).squaredNorm());
     const std::size_t slots = grid_.pair_count();
     spring_.assign(slots, Vec3::Zero());
-    pair_.assign(slots, PairResult{});
-    touching_.assign(slots, 0);
-    pair_roll_.assign(has_rolling_ ? slots : 0, Vec3::Zero());
 
     // a particle farther than radius + skin from every wall cannot touch one before the next
     // rebuild (it moves less than skin / 2 until then): skip its wall query until then
@@ -330,10 +324,9 @@ void DemStep::build_wall_candidates(const ParticleSet& set, std::span<const Vec3
 
 void DemStep::estimate_work(std::size_t n) {
     // per particle and loop: the kick is the same for all; the pair loop runs the particle's
-    // row; the per-particle pass its own update, the slots it gathers and its wall triangles.
-    // The weights are rough, read off the stage profile, not fitted: rebalance() corrects them.
+    // row; the per-particle pass its own update and its wall triangles. The weights are rough,
+    // read off the stage profile, not fitted: rebalance() corrects them.
     const auto offsets = grid_.offsets();
-    const auto reverse_offsets = grid_.reverse_offsets();
     for (LoopBalance& b : balance_) b.work_prefix.assign(n + 1, 0.0);
     auto& kick = balance(Loop::kick_drift).work_prefix;
     auto& pairs = balance(Loop::pairs).work_prefix;
@@ -341,7 +334,7 @@ void DemStep::estimate_work(std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) {
         kick[i + 1] = kick[i] + 1.0;
         pairs[i + 1] = pairs[i] + 1.0 + (offsets[i + 1] - offsets[i]);
-        double w = 2.0 + 0.5 * (reverse_offsets[i + 1] - reverse_offsets[i]);
+        double w = 2.0;
         if (const std::uint32_t k = wall_index_[i]; k != far_from_walls)
             w += 2.0 + 2.0 * (wall_candidate_start_[k + 1] - wall_candidate_start_[k]);
         pass[i + 1] = pass[i] + w;
@@ -433,7 +426,6 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
     const std::size_t n = set.size();
     const auto offsets = grid_.offsets();
     const auto partner = grid_.partner();
-    const auto reverse_position = grid_.reverse_position();
     const Vec3* x = set.x.data();
     const Vec3* v = set.v.data();
     const Vec3* w = set.omega.data();
@@ -441,32 +433,28 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
     const double* mass = set.mass.data();
     const double* inertia = set.inertia.data();
     const std::uint16_t* material = set.material.data();
-    PairResult* pair = pair_.data();
-    std::uint8_t* touching = touching_.data();
     Vec3* spring = spring_.data();
-    Vec3* roll = pair_roll_.data();
     std::size_t contacts = 0;
     overlap_.resize(n);
+    prepare_cross_shares();
 
-    // one evaluation of the law per pair slot: the owner sums its share at once, the partner's
-    // share is stored in transpose order (reverse_position) for gather_partner_share, which then
-    // reads it in sequence (measured faster than storing by slot: docs/benchmarks.md)
+    // one evaluation of the law per pair slot, owners in descending order: the owner sums its
+    // share, the partner takes the opposite at once (add_partner_share)
 #pragma omp parallel reduction(+ : contacts)
     {
-        const auto [first, last] =
-            block_of(Loop::pairs, omp_get_thread_num(), omp_get_num_threads(), n);
+        const int thread = omp_get_thread_num();
+        const auto [first, last] = block_of(Loop::pairs, thread, omp_get_num_threads(), n);
+        const PartnerSink sink{last, &cross_[thread]};
         const BusyTimer busy(balance(Loop::pairs).busy_seconds);
-        for (std::size_t i = first; i < last; ++i) {
+        for (std::size_t i = last; i-- > first;) {
             double largest = 0.0;
             Vec3 f = Vec3::Zero(), t = Vec3::Zero();
             for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s) {
                 const std::uint32_t j = partner[s];
-                const std::uint32_t k = reverse_position[s];
                 const Vec3 d = x[i] - x[j];
                 const double range = radius[i] + radius[j];
                 const double dist2 = d.squaredNorm();
                 if (dist2 >= range * range) {
-                    touching[k] = 0;
                     if (spring[s] != Vec3::Zero()) spring[s].setZero();
                     continue;
                 }
@@ -487,27 +475,63 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
                 const auto normal_law = Law::evaluate(p, overlap, r_eff, m_eff, vn);
                 const Vec3 ft = tangential_force(spring[s], normal, vt, normal_law.kt,
                                                  normal_law.ct, p.mu, normal_law.normal_force, dt);
-                const PairResult result{normal_law.normal_force * normal + ft, -normal.cross(ft)};
-                f += result.force;
-                t += radius[i] * result.arm_torque;
-                pair[k] = result;
-                touching[k] = 1;
+                const Vec3 force = normal_law.normal_force * normal + ft;
+                const Vec3 arm_torque = -normal.cross(ft);
+                f += force;
+                t += radius[i] * arm_torque;
+                Vec3 roll = Vec3::Zero();
                 if constexpr (rolling) {
                     const double i_eff = inertia[i] * inertia[j] / (inertia[i] + inertia[j]);
-                    const Vec3 torque = dt > 0.0
-                                            ? rolling_torque(w[i] - w[j], p.mu_roll, r_eff,
-                                                             normal_law.normal_force, i_eff, dt)
-                                            : Vec3::Zero();
-                    t += torque;
-                    roll[k] = torque;
+                    if (dt > 0.0)
+                        roll = rolling_torque(w[i] - w[j], p.mu_roll, r_eff,
+                                              normal_law.normal_force, i_eff, dt);
+                    t += roll;
                 }
+                add_partner_share<rolling>(set, sink, j, force, arm_torque, roll);
             }
             overlap_[i] = largest;
             set.force[i] = f;
             set.torque[i] = t;
         }
     }
+    replay_cross_shares<rolling>(set);
     contacts_ = contacts;
+}
+
+void DemStep::prepare_cross_shares() {
+    if (cross_.size() < static_cast<std::size_t>(omp_get_max_threads()))
+        cross_.resize(omp_get_max_threads());
+    for (auto& c : cross_) c.clear();
+}
+
+template <bool rolling>
+[[gnu::always_inline]] inline void DemStep::add_partner_share(ParticleSet& set,
+                                                             const PartnerSink& sink,
+                                                             std::uint32_t j, const Vec3& force,
+                                                             const Vec3& arm_torque,
+                                                             const Vec3& roll) const {
+    // the partner's share, -F; the torque of the tangential force is -(n x F_t) times the
+    // particle's own radius on both sides
+    if (j < sink.block_end) {
+        set.force[j] -= force;
+        set.torque[j] += set.radius[j] * arm_torque;
+        if constexpr (rolling) set.torque[j] -= roll;
+    } else {
+        // the next thread's particle: it may be adding to it now
+        sink.cross->push_back({j, force, arm_torque, roll});
+    }
+}
+
+template <bool rolling>
+void DemStep::replay_cross_shares(ParticleSet& set) {
+    // thread t's owners precede thread t + 1's, so the buffers in descending thread order, each
+    // in its own (descending owner) order, continue every partner's sequence as one thread would
+    for (std::size_t t = cross_.size(); t-- > 0;)
+        for (const CrossShare& c : cross_[t]) {
+            set.force[c.partner] -= c.force;
+            set.torque[c.partner] += set.radius[c.partner] * c.arm_torque;
+            if constexpr (rolling) set.torque[c.partner] -= c.roll;
+        }
 }
 
 template <class Law, bool rolling, class Table>
@@ -517,11 +541,12 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
     if (batches_.size() < static_cast<std::size_t>(omp_get_max_threads()))
         batches_.resize(omp_get_max_threads());
     std::size_t contacts = 0;
+    prepare_cross_shares();
 
     // the scalar loop's work in steps: the inputs of the touching slots of the thread's
     // particles are gathered into a batch without a branch (a branch on "touching" mispredicts
-    // often), the law runs over the batch in SIMD, and apply_batch() sums the owners' shares and
-    // stores the partners' in slot order, as the scalar loop does
+    // often), the law runs over the batch in SIMD, and apply_batch() adds the owners' and the
+    // partners' shares in slot order, as the scalar loop does
 #pragma omp parallel reduction(+ : contacts)
     {
         // local copies: the compiler then knows that the stores below do not change what
@@ -529,7 +554,6 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
         // writes the springs, forces and overlaps)
         const std::uint32_t* __restrict offsets = grid_.offsets().data();
         const std::uint32_t* __restrict partner = grid_.partner().data();
-        const std::uint32_t* __restrict reverse_position = grid_.reverse_position().data();
         const double* __restrict gap = grid_.gap().data();
         const double limit = scan_limit_;
         const Vec3* __restrict x = set.x.data();
@@ -539,26 +563,26 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
         const double* __restrict mass = set.mass.data();
         const std::uint16_t* __restrict material = set.material.data();
         const std::size_t materials = table.materials + 1;
-        std::uint8_t* __restrict touching = touching_.data();
         Vec3* spring = spring_.data();
         Vec3* force = set.force.data();
         Vec3* torque = set.torque.data();
         double* overlap = overlap_.data();
 
-        const auto [first, last] =
-            block_of(Loop::pairs, omp_get_thread_num(), omp_get_num_threads(), n);
+        const int thread = omp_get_thread_num();
+        const auto [first, last] = block_of(Loop::pairs, thread, omp_get_num_threads(), n);
+        const PartnerSink sink{last, &cross_[thread]};
         const BusyTimer busy(balance(Loop::pairs).busy_seconds);
-        ThreadBatch& tb = batches_[omp_get_thread_num()];
+        ThreadBatch& tb = batches_[thread];
         PairBatch& b = tb.batch;
         int listed = 0;
         const auto flush = [&] {
             b.size = listed;
             evaluate_pairs(b, table.pairs.data(), table.materials == 1, dt);
-            apply_batch<rolling>(set, tb, table, dt);
+            apply_batch<rolling>(set, tb, sink, table, dt);
             contacts += static_cast<std::size_t>(listed);
             listed = 0;
         };
-        for (std::size_t i = first; i < last; ++i) {
+        for (std::size_t i = last; i-- > first;) {  // descending (add_partner_share)
             force[i].setZero();
             torque[i].setZero();
             overlap[i] = 0.0;
@@ -574,7 +598,6 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
                 const double range = ri + radius[j];
                 const double dist2 = d.squaredNorm();
                 const bool touches = !(dist2 >= range * range);
-                touching[reverse_position[s]] = touches;
                 // the law's inputs, as the scalar loop computes them; written for every slot
                 // visited (most touch, the scan stops at the drift limit) and kept if it touches
                 const int e = listed;
@@ -590,6 +613,7 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
                 b.pair_index[e] = static_cast<std::uint32_t>(pair_row + material[j]);
                 tb.slot[e] = s;
                 tb.owner[e] = static_cast<std::uint32_t>(i);
+                tb.partner[e] = j;
                 listed += touches;
                 // a spring outlives its contact only until the next evaluation
                 const Vec3& sp = spring[s];
@@ -599,77 +623,34 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
         }
         if (listed > 0) flush();
     }
+    replay_cross_shares<rolling>(set);
     contacts_ = contacts;
 }
 
-void DemStep::prefetch_result(std::uint32_t k) {
-    const auto* p = reinterpret_cast<const char*>(&pair_[k]);
-    __builtin_prefetch(p, 1);
-    __builtin_prefetch(p + sizeof(PairResult) - 1, 1);
-}
-
 template <bool rolling, class Table>
-void DemStep::apply_batch(ParticleSet& set, ThreadBatch& tb, const Table& table, double dt) {
+void DemStep::apply_batch(ParticleSet& set, ThreadBatch& tb, const PartnerSink& sink,
+                          const Table& table, double dt) {
     const PairBatch& b = tb.batch;
-    const auto partner = grid_.partner();
-    const auto reverse_position = grid_.reverse_position();
-    // the partner's share goes to its transpose position, scattered over the partners' rows
-    // and rarely in cache: ask for the line a few entries ahead (the store stalled otherwise)
-    constexpr int ahead = 8;
-    for (int e = 0; e < std::min(ahead, b.size); ++e)
-        prefetch_result(reverse_position[tb.slot[e]]);
-    // entries are in slot order, so each owner sums its slots in the scalar loop's order
+    // entries are in slot order, so each particle sums its shares in the scalar loop's order
     for (int e = 0; e < b.size; ++e) {
-        if (e + ahead < b.size) prefetch_result(reverse_position[tb.slot[e + ahead]]);
-        const std::uint32_t s = tb.slot[e], i = tb.owner[e];
-        const std::uint32_t k = reverse_position[s];
-        const PairResult result{Vec3(b.fx[e], b.fy[e], b.fz[e]), Vec3(b.ax[e], b.ay[e], b.az[e])};
+        const std::uint32_t s = tb.slot[e], i = tb.owner[e], j = tb.partner[e];
+        const Vec3 force(b.fx[e], b.fy[e], b.fz[e]), arm_torque(b.ax[e], b.ay[e], b.az[e]);
         spring_[s] = Vec3(b.sx[e], b.sy[e], b.sz[e]);
-        set.force[i] += result.force;
-        set.torque[i] += set.radius[i] * result.arm_torque;
-        pair_[k] = result;
+        set.force[i] += force;
+        set.torque[i] += set.radius[i] * arm_torque;
         overlap_[i] = std::max(overlap_[i], b.overlap[e]);
+        Vec3 roll = Vec3::Zero();
         if constexpr (rolling) {
-            const std::uint32_t j = partner[s];
             const auto& p = table(set.material[i], set.material[j]);
             const double r_eff = set.radius[i] * set.radius[j] / (set.radius[i] + set.radius[j]);
             const double i_eff =
                 set.inertia[i] * set.inertia[j] / (set.inertia[i] + set.inertia[j]);
-            const Vec3 torque = dt > 0.0 ? rolling_torque(set.omega[i] - set.omega[j], p.mu_roll,
-                                                          r_eff, b.normal_force[e], i_eff, dt)
-                                         : Vec3::Zero();
-            set.torque[i] += torque;
-            pair_roll_[k] = torque;
+            if (dt > 0.0)
+                roll = rolling_torque(set.omega[i] - set.omega[j], p.mu_roll, r_eff,
+                                      b.normal_force[e], i_eff, dt);
+            set.torque[i] += roll;
         }
-    }
-}
-
-template <bool rolling>
-[[gnu::always_inline]] inline void DemStep::gather_partner_share(const ParticleSet& set,
-                                                                std::size_t i, Vec3& force,
-                                                                Vec3& torque) const {
-    // the partner's share, -F, in a fixed order; the torque of the tangential force is
-    // -(n x F_t) times the particle's own radius on both sides
-    const auto reverse_offsets = grid_.reverse_offsets();
-    const auto reverse_gap = grid_.reverse_gap();
-    for (std::uint32_t k = reverse_offsets[i];
-         k < reverse_offsets[i + 1] && reverse_gap[k] <= scan_limit_; ++k) {
-        if (!touching_[k]) continue;
-        force -= pair_[k].force;
-        torque += set.radius[i] * pair_[k].arm_torque;
-        if constexpr (rolling) torque -= pair_roll_[k];
-    }
-}
-
-template <bool rolling>
-void DemStep::gather_pair_forces(ParticleSet& set) {
-    const std::size_t n = set.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        Vec3 f = set.force[i], t = set.torque[i];
-        gather_partner_share<rolling>(set, i, f, t);
-        set.force[i] = f;
-        set.torque[i] = t;
+        add_partner_share<rolling>(set, sink, j, force, arm_torque, roll);
     }
 }
 
@@ -821,7 +802,6 @@ void DemStep::per_particle_pass(ParticleSet& set, const Table& table, const Body
         const BusyTimer busy(balance(Loop::per_particle).busy_seconds);
         for (std::size_t i = first; i < last; ++i) {
             Vec3 f = set.force[i], t = set.torque[i];
-            gather_partner_share<rolling>(set, i, f, t);
             if (const std::uint32_t k = wall_index_[i]; k != far_from_walls) {
                 prefetch_wall_history(set, k);
                 wall_contacts<Law>(set, table, static_cast<std::uint32_t>(i), k, dt, f, t);

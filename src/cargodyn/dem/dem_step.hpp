@@ -2,18 +2,23 @@
 // gamma = 1/2), contact forces between particles and with the tank mesh, gravity and the inertial
 // forces of the moving frame (architecture.md, "Tank frame formulation").
 //
-// Design note: pair forces are computed once per pair of the half neighbour list; the owner adds
-// its share at once and the partner's share goes to a slot buffer stored in transpose order, which
-// a second pass gathers per particle in sequence. This costs one extra pass but has no races and
-// a fixed summation order, so a run is bit-for-bit reproducible at a given thread count and (as
-// measured) across thread counts. The wall wrench is summed from per-particle contributions in
-// index order for the same reason. Everything after the pair forces is per particle, so the fused
-// step (the default) runs it as one pass: three parallel loops, and barriers, per step instead of
-// eight, and each particle's data read once while it is in cache (docs/benchmarks.md). Wall
-// queries use a per-particle list of the triangles within radius + skin, made at each
-// neighbour-list rebuild (the wall's Verlet list). The rows of the half list and of its transpose
-// are in gap order, so the pair loops stop at the first slot beyond the drift limit
-// (scan_limit()), and the law runs over batches of touching slots in SIMD (pair_batch.hpp).
+// Design note: pair forces are computed once per pair of the half neighbour list (partner j > owner
+// i) and each share added at once: the owner's to its own sum, the partner's to the partner's
+// sum (Newton's third law). The owners are visited in descending order, so a particle's sum is its
+// own row first and then its partners' shares in descending owner order: a fixed sequence,
+// whichever thread adds what. A thread owns a contiguous block; a partner beyond the end of the
+// block belongs to the next thread, whose sums may be in use, so that share goes to a small
+// buffer added after the loop in the same sequence (replay_cross_shares()). Results are therefore
+// bit-for-bit the same for any thread count and partition. This replaced a per-slot result
+// buffer stored in transpose order and gathered per particle in a second pass: 48 B written per
+// contact and read back once, and the largest traffic of the step (docs/benchmarks.md). The
+// wall wrench is summed from per-particle contributions in index order for the same reason.
+// Everything after the pair forces is per particle, so the fused step (the default) runs it as
+// one pass: three parallel loops, and barriers, per step instead of eight, and each particle's
+// data read once while it is in cache. Wall queries use a per-particle list of the triangles
+// within radius + skin, made at each neighbour-list rebuild (the wall's Verlet list). The rows of
+// the half list are in gap order, so the pair loops stop at the first slot beyond the drift
+// limit (scan_limit()), and the law runs over batches of touching slots in SIMD (pair_batch.hpp).
 #pragma once
 
 #include "cargodyn/core/rigid_motion.hpp"
@@ -90,6 +95,13 @@ class DemStep {
     double max_overlap() const { return max_overlap_; }
     /// Number of particle-particle contacts at the last force evaluation.
     std::size_t contact_count() const { return contacts_; }
+    /// Partners' shares at the last force evaluation that crossed into another thread's block
+    /// (replay_cross_shares()); zero with one thread.
+    std::size_t cross_share_count() const {
+        std::size_t n = 0;
+        for (const auto& c : cross_) n += c.size();
+        return n;
+    }
     /// Seconds spent in each stage since construction.
     const std::array<double, static_cast<int>(Stage::count)>& stage_seconds() const {
         return stage_seconds_;
@@ -133,19 +145,38 @@ class DemStep {
     void add_pair_forces(particles::ParticleSet& set, const Table& table, double dt);
     template <class Law, bool rolling, class Table>
     void add_pair_forces_batched(particles::ParticleSet& set, const Table& table, double dt);
-    /// The batched pair loop's buffers of one thread: the batch and each entry's slot and owner
-    /// (listed without a branch, so one past the last touching slot is written too).
+    /// A partner's share of a pair force for a partner outside the owner's thread block.
+    struct CrossShare {
+        std::uint32_t partner;
+        Vec3 force;       ///< on the owner [N]; the partner takes -force
+        Vec3 arm_torque;  ///< -(n x F_t) [N]: torque on either particle / its radius
+        Vec3 roll;        ///< rolling torque on the owner [N m]; the partner takes -roll
+    };
+    /// Where the partners' shares of one thread's pairs go: partners below `block_end` are the
+    /// thread's own and take theirs at once, the others go to `cross`.
+    struct PartnerSink {
+        std::size_t block_end;
+        std::vector<CrossShare>* cross;
+    };
+    template <bool rolling>
+    void add_partner_share(particles::ParticleSet& set, const PartnerSink& sink, std::uint32_t j,
+                           const Vec3& force, const Vec3& arm_torque, const Vec3& roll) const;
+    /// Empty the cross-block buffers, one per thread.
+    void prepare_cross_shares();
+    /// Add the buffered cross-block shares, in descending owner order (the loop's sequence).
+    template <bool rolling>
+    void replay_cross_shares(particles::ParticleSet& set);
+    /// The batched pair loop's buffers of one thread: the batch and each entry's slot, owner
+    /// and partner (listed without a branch, so one past the last touching slot is written too).
     struct ThreadBatch {
         PairBatch batch;
         std::uint32_t slot[PairBatch::capacity];
         std::uint32_t owner[PairBatch::capacity];
+        std::uint32_t partner[PairBatch::capacity];
     };
-    /// Fetch the line(s) of pair_[k] for writing.
-    void prefetch_result(std::uint32_t k);
     template <bool rolling, class Table>
-    void apply_batch(particles::ParticleSet& set, ThreadBatch& tb, const Table& table, double dt);
-    template <bool rolling>
-    void gather_pair_forces(particles::ParticleSet& set);
+    void apply_batch(particles::ParticleSet& set, ThreadBatch& tb, const PartnerSink& sink,
+                     const Table& table, double dt);
     template <class Law, class Table>
     void add_wall_forces(particles::ParticleSet& set, const Table& table, double dt);
     void add_body_forces(particles::ParticleSet& set, const FrameLoads& loads, double damping_rate);
@@ -159,9 +190,6 @@ class DemStep {
 
     // what one particle does in a stage: the staged and the fused loops call the same code, so
     // both give the same bits
-    template <bool rolling>
-    void gather_partner_share(const particles::ParticleSet& set, std::size_t i, Vec3& force,
-                              Vec3& torque) const;
     void prefetch_wall_history(const particles::ParticleSet& set, std::uint32_t k) const;
     template <class Law, class Table>
     void wall_contacts(particles::ParticleSet& set, const Table& table, std::uint32_t i,
@@ -213,17 +241,8 @@ class DemStep {
 
     // per pair slot of the half list, indexed by slot
     std::vector<Vec3> spring_;  ///< tangential spring, owner's side [m]
-    /// What the law gave for one slot, read back by the partner's gather.
-    struct PairResult {
-        Vec3 force = Vec3::Zero();       ///< on the owner [N]
-        Vec3 arm_torque = Vec3::Zero();  ///< -(n x F_t) [N]: torque on either particle / radius
-    };
-    // per pair slot, indexed in transpose order (NeighborGrid::reverse_position), so that the
-    // partner's gather reads them in sequence; valid where touching_ is set
-    std::vector<PairResult> pair_;
-    std::vector<std::uint8_t> touching_;  ///< the pair overlapped at the last force evaluation
-    std::vector<Vec3> pair_roll_;         ///< rolling torque on the owner [N m]; only with rolling
     std::vector<ThreadBatch> batches_;  ///< one per thread (scratch space)
+    std::vector<std::vector<CrossShare>> cross_;  ///< per thread: shares for the next blocks
 
     // per particle
     std::vector<Vec3> wall_force_;         ///< force of the particle on the walls [N]

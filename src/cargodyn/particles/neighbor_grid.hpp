@@ -1,13 +1,11 @@
 // Uniform cell list with a Verlet skin, producing a half neighbour list (each pair once, owned by
-// the lower index) in CSR form plus its transpose, so forces can be computed once per pair and
-// gathered per particle without races (deterministic for any thread count).
+// the lower index) in CSR form plus its transpose.
 //
 // Design note: a full list (each pair twice) needs no transpose but evaluates every contact law
-// twice; a half list with atomic or per-thread scatter is racy or thread-count dependent. Pair
-// forces into a per-slot buffer followed by a gather over the list and its transpose costs one
-// extra pass over memory and keeps the sum order fixed. reverse_position() lets the pair loop
-// store each result in transpose order, so that pass reads memory in sequence.
-// Measured in docs/benchmarks.md.
+// twice. With the half list, DEM adds each partner's share at once in a fixed sequence
+// (DemStep); SPH gathers over the list and its transpose. reverse_position() lets a pair loop
+// store each result where the transpose's gather reads it in sequence. Measured in
+// docs/benchmarks.md.
 #pragma once
 
 #include "cargodyn/core/types.hpp"

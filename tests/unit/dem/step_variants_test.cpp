@@ -7,6 +7,10 @@
 // - The batched pair loop (the law in SIMD over gathered slots, pair_batch.hpp) against the
 //   scalar pair loop: each lane does the scalar operations in their order, without fused
 //   multiply-add, so any difference is a bug in the gather, the kernel or the scatter.
+// - Any thread count against one thread: a particle's pair sum has a fixed sequence, whichever
+//   thread adds which share (DemStep, add_partner_share); with several threads some partners'
+//   shares cross a block boundary and are replayed after the loop, so any difference is a bug
+//   in that replay.
 #include "cargodyn/cargo/lattice_fill.hpp"
 #include "cargodyn/cargo/prescribed_motion.hpp"
 #include "support/dem_scene.hpp"
@@ -90,12 +94,20 @@ void expect_same_bits(const cargo::ParticleCargo& a, const cargo::ParticleCargo&
     EXPECT_EQ(a.dem().contact_count(), b.dem().contact_count());
 }
 
-/// Run both from the same fill under the same motion and compare bits on the way.
-void expect_same_run(const Case& c, Variant reference, Variant fast) {
+/// Run both from the same fill under the same motion and compare bits on the way; `fast` with
+/// `fast_threads` threads if given, else c.threads.
+void expect_same_run(const Case& c, Variant reference, Variant fast, int fast_threads = 0) {
     const int available = omp_get_max_threads();
     omp_set_num_threads(c.threads);
     auto a = make_cargo(c, reference);
     auto b = make_cargo(c, fast);
+    const auto advance = [&](cargo::ParticleCargo& cargo, int threads, double t_end,
+                             const auto& motion) {
+        omp_set_num_threads(threads);
+        cargo.advance(t_end, motion, t_end < 0.1 ? 5.0 : 0.0);
+    };
+    const int b_threads = fast_threads > 0 ? fast_threads : c.threads;
+    std::size_t crossed = 0;
     ASSERT_GT(a.particles().size(), 300u);
 
     // fall and settle a little, then brake while rolling: walls, friction, every inertial term
@@ -110,12 +122,16 @@ void expect_same_run(const Case& c, Variant reference, Variant fast) {
         return m;
     };
     for (const double t_end : {0.05, 0.15, 0.3}) {
-        a.advance(t_end, motion, t_end < 0.1 ? 5.0 : 0.0);
-        b.advance(t_end, motion, t_end < 0.1 ? 5.0 : 0.0);
+        advance(a, c.threads, t_end, motion);
+        advance(b, b_threads, t_end, motion);
+        crossed += b.dem().cross_share_count();
         expect_same_bits(a, b);
     }
     EXPECT_GT(b.dem().neighbors().build_count(), 2u) << "the lists were rebuilt on the way";
     EXPECT_GT(b.dem().contact_count(), 0u);
+    if (b_threads > 1) {
+        EXPECT_GT(crossed, 0u) << "some partners' shares crossed a thread block";
+    }
     omp_set_num_threads(available);
 }
 
@@ -139,6 +155,22 @@ TEST_P(BatchedPairs, GiveTheScalarLoopsBits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Laws, BatchedPairs, cases, name_of);
+
+// more threads than this machine's cores is fine: the point is the number of block boundaries
+class PairSums : public testing::TestWithParam<int> {};
+
+TEST_P(PairSums, DoNotDependOnTheThreadCount) {
+    const Case one_thread{"hertz_mindlin", 0.05, 1, true};
+    expect_same_run(one_thread, Variant{}, Variant{}, GetParam());
+}
+
+TEST_P(PairSums, DoNotDependOnTheThreadCountInTheScalarLoop) {
+    const Case one_thread{"linear_spring_dashpot", 0.05, 1};
+    expect_same_run(one_thread, Variant{.scalar_pairs = true}, Variant{.scalar_pairs = true},
+                    GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, PairSums, testing::Values(2, 3, 7));
 
 }  // namespace
 }  // namespace cargodyn

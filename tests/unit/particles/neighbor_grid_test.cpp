@@ -144,7 +144,9 @@ TEST(NeighborGrid, CellOrderRunsAlongTheLongestExtentOfTheParticlesSlowest) {
     for (std::size_t k = 1; k < order.size(); ++k) {
         const Vec3 &a = x[order[k - 1]], &b = x[order[k]];
         ASSERT_LE(cell(a, 0), cell(b, 0)) << "at " << k;
-        if (cell(a, 0) == cell(b, 0)) ASSERT_LE(cell(a, 1), cell(b, 1)) << "at " << k;
+        if (cell(a, 0) == cell(b, 0)) {
+            ASSERT_LE(cell(a, 1), cell(b, 1)) << "at " << k;
+        }
     }
 }
 
