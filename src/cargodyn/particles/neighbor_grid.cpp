@@ -132,25 +132,13 @@ void NeighborGrid::build(std::span<const Vec3> x, std::span<const double> radius
         // sorted partners make slot order independent of cell traversal details
         std::sort(partner_.begin() + offsets_[i], partner_.begin() + offsets_[i + 1]);
     }
-    if (order == SlotOrder::gap)
+    if (order == SlotOrder::gap) {
         order_rows_by_gap(x, radius);
-    else
-        gap_.clear(), reverse_gap_.clear();
-
-    // transpose: for each particle the slots in which it is the partner
-    reverse_offsets_.assign(n + 1, 0);
-    for (std::uint32_t j : partner_) ++reverse_offsets_[j + 1];
-    for (std::size_t i = 0; i < n; ++i) reverse_offsets_[i + 1] += reverse_offsets_[i];
-    reverse_slots_.resize(partner_.size());
-    reverse_position_.resize(partner_.size());
-    std::vector<std::uint32_t> fill(reverse_offsets_.begin(), reverse_offsets_.end() - 1);
-    for (std::uint32_t slot = 0; slot < partner_.size(); ++slot) {
-        const std::uint32_t k = fill[partner_[slot]]++;
-        reverse_slots_[k] = slot;
-        reverse_position_[slot] = k;
+        reverse_offsets_.clear(), reverse_slots_.clear();
+    } else {
+        gap_.clear();
+        build_transpose();
     }
-
-    if (order == SlotOrder::gap) order_reverse_rows_by_gap();
 
     x_at_build_.assign(x.begin(), x.end());
     ++builds_;
@@ -178,22 +166,16 @@ void NeighborGrid::order_rows_by_gap(std::span<const Vec3> x, std::span<const do
     }
 }
 
-void NeighborGrid::order_reverse_rows_by_gap() {
-    const std::size_t n = reverse_offsets_.size() - 1;
-    reverse_gap_.resize(reverse_slots_.size());
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t j = 0; j < n; ++j) {
-        const auto first = reverse_slots_.begin() + reverse_offsets_[j];
-        const auto last = reverse_slots_.begin() + reverse_offsets_[j + 1];
-        std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) {
-            return gap_[a] != gap_[b] ? gap_[a] < gap_[b] : a < b;
-        });
-        for (auto it = first; it != last; ++it) {
-            const auto k = static_cast<std::uint32_t>(it - reverse_slots_.begin());
-            reverse_position_[*it] = k;
-            reverse_gap_[k] = gap_[*it];
-        }
-    }
+void NeighborGrid::build_transpose() {
+    // for each particle the slots in which it is the partner, in slot order
+    const std::size_t n = offsets_.size() - 1;
+    reverse_offsets_.assign(n + 1, 0);
+    for (std::uint32_t j : partner_) ++reverse_offsets_[j + 1];
+    for (std::size_t i = 0; i < n; ++i) reverse_offsets_[i + 1] += reverse_offsets_[i];
+    reverse_slots_.resize(partner_.size());
+    std::vector<std::uint32_t> fill(reverse_offsets_.begin(), reverse_offsets_.end() - 1);
+    for (std::uint32_t slot = 0; slot < partner_.size(); ++slot)
+        reverse_slots_[fill[partner_[slot]]++] = slot;
 }
 
 std::size_t NeighborGrid::find_slot(std::uint32_t i, std::uint32_t j) const {

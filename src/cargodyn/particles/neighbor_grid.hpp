@@ -1,11 +1,10 @@
 // Uniform cell list with a Verlet skin, producing a half neighbour list (each pair once, owned by
-// the lower index) in CSR form plus its transpose.
+// the lower index) in CSR form, plus its transpose in partner order.
 //
 // Design note: a full list (each pair twice) needs no transpose but evaluates every contact law
-// twice. With the half list, DEM adds each partner's share at once in a fixed sequence
-// (DemStep); SPH gathers over the list and its transpose. reverse_position() lets a pair loop
-// store each result where the transpose's gather reads it in sequence. Measured in
-// docs/benchmarks.md.
+// twice. With the half list, SPH gathers over the list and its transpose (partner order); DEM
+// (gap order) adds each partner's share at once in a fixed sequence and needs no transpose
+// (DemStep). Measured in docs/benchmarks.md.
 #pragma once
 
 #include "cargodyn/core/types.hpp"
@@ -46,17 +45,13 @@ public:
     /// ascending in j or, with SlotOrder::gap, in gap() (ties by j).
     std::span<const std::uint32_t> offsets() const { return offsets_; }
     std::span<const std::uint32_t> partner() const { return partner_; }
-    /// Slots in which i is the partner: [reverse_offsets()[i], reverse_offsets()[i+1]) into
-    /// reverse_slots().
+    /// With SlotOrder::partner, the slots in which i is the partner, ascending:
+    /// [reverse_offsets()[i], reverse_offsets()[i+1]) into reverse_slots(). Empty with
+    /// SlotOrder::gap (its one user, DemStep, needs none).
     std::span<const std::uint32_t> reverse_offsets() const { return reverse_offsets_; }
     std::span<const std::uint32_t> reverse_slots() const { return reverse_slots_; }
-    /// Inverse of reverse_slots(): reverse_slots()[reverse_position()[slot]] == slot. A pair loop
-    /// over the owners can write each result where the partner's gather reads it in sequence.
-    std::span<const std::uint32_t> reverse_position() const { return reverse_position_; }
-    /// With SlotOrder::gap: |x_i - x_j| - r_i - r_j at the build, per slot and in transpose
-    /// order (each reverse row ascending in it, ties by slot); empty otherwise.
+    /// With SlotOrder::gap: |x_i - x_j| - r_i - r_j at the build, per slot; empty otherwise.
     std::span<const double> gap() const { return gap_; }
-    std::span<const double> reverse_gap() const { return reverse_gap_; }
     SlotOrder slot_order() const { return order_; }
     /// The slot of the pair (i, j), i < j, or pair_count() when it is not in the list.
     std::size_t find_slot(std::uint32_t i, std::uint32_t j) const;
@@ -74,7 +69,7 @@ private:
     void bin(std::span<const Vec3> x);
     void choose_axes(std::span<const Vec3> x);
     void order_rows_by_gap(std::span<const Vec3> x, std::span<const double> radius);
-    void order_reverse_rows_by_gap();
+    void build_transpose();
 
     Vec3 min_;
     double cell_size_;
@@ -85,8 +80,8 @@ private:
     std::vector<std::uint32_t> cell_start_;      // CSR over cells, size cells + 1
     std::vector<std::uint32_t> cell_particles_;  // particle indices ordered by cell
     std::vector<std::uint32_t> offsets_, partner_, owner_;
-    std::vector<std::uint32_t> reverse_offsets_, reverse_slots_, reverse_position_;
-    std::vector<double> gap_, reverse_gap_;
+    std::vector<std::uint32_t> reverse_offsets_, reverse_slots_;
+    std::vector<double> gap_;
     SlotOrder order_ = SlotOrder::partner;
     std::vector<Vec3> x_at_build_;
     std::size_t builds_ = 0;

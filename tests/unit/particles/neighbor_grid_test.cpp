@@ -69,14 +69,12 @@ TEST(NeighborGrid, TransposeListsEverySlotOnceUnderItsPartner) {
             ++seen[s];
         }
     EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int k) { return k == 1; }));
-    for (std::uint32_t s = 0; s < g.pair_count(); ++s)
-        EXPECT_EQ(g.reverse_slots()[g.reverse_position()[s]], s);
 }
 
-// SlotOrder::gap (the DEM pair loop's order): the same pairs, each row and each transpose row
-// ascending in the surface gap at the build (ties by partner / slot), gaps equal to
-// |x_i - x_j| - r_i - r_j, and find_slot() finding every pair and nothing else.
-TEST(NeighborGrid, GapOrderSortsRowsAndTransposeRowsByTheGap) {
+// SlotOrder::gap (the DEM pair loop's order): the same pairs, each row ascending in the surface
+// gap at the build (ties by partner), gaps equal to |x_i - x_j| - r_i - r_j, and find_slot()
+// finding every pair and nothing else.
+TEST(NeighborGrid, GapOrderSortsRowsByTheGap) {
     const Cloud c = random_cloud(2000, 0.15, 13);
     NeighborGrid g(Vec3::Zero(), Vec3::Constant(0.15), 0.006, 0.002);
     g.build(c.x, c.r, NeighborGrid::SlotOrder::gap);
@@ -84,7 +82,6 @@ TEST(NeighborGrid, GapOrderSortsRowsAndTransposeRowsByTheGap) {
     std::sort(expected.begin(), expected.end());
     ASSERT_EQ(grid_pairs(g), expected);
     ASSERT_EQ(g.gap().size(), g.pair_count());
-    ASSERT_EQ(g.reverse_gap().size(), g.pair_count());
     for (std::uint32_t i = 0; i < c.x.size(); ++i)
         for (auto s = g.offsets()[i]; s < g.offsets()[i + 1]; ++s) {
             const std::uint32_t j = g.partner()[s];
@@ -95,19 +92,11 @@ TEST(NeighborGrid, GapOrderSortsRowsAndTransposeRowsByTheGap) {
                             (g.gap()[s - 1] == g.gap()[s] && g.partner()[s - 1] < j));
             }
         }
-    for (std::size_t j = 0; j < c.x.size(); ++j)
-        for (auto k = g.reverse_offsets()[j]; k < g.reverse_offsets()[j + 1]; ++k) {
-            const auto s = g.reverse_slots()[k];
-            EXPECT_EQ(g.partner()[s], j);
-            EXPECT_EQ(g.reverse_position()[s], k);
-            EXPECT_EQ(g.reverse_gap()[k], g.gap()[s]);
-            if (k > g.reverse_offsets()[j]) {
-                EXPECT_LE(g.reverse_gap()[k - 1], g.reverse_gap()[k]);
-            }
-        }
+    EXPECT_TRUE(g.reverse_offsets().empty()) << "no transpose in gap order";
     EXPECT_EQ(g.find_slot(0, 0), g.pair_count()) << "no pair of a particle with itself";
-    g.build(c.x, c.r);  // back to partner order: no gaps kept
+    g.build(c.x, c.r);  // back to partner order: no gaps kept, the transpose built
     EXPECT_TRUE(g.gap().empty());
+    EXPECT_EQ(g.reverse_offsets().size(), c.x.size() + 1);
 }
 
 TEST(NeighborGrid, RebuildIsNeededOnlyAfterHalfTheSkin) {
