@@ -71,8 +71,12 @@ void NeighborGrid::bin(std::span<const Vec3> x) {
     for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
     cell_particles_.resize(x.size());
     std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < x.size(); ++i)
-        cell_particles_[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
+    in_cell_order_ = true;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const std::uint32_t k = fill[cell[i]]++;
+        cell_particles_[k] = static_cast<std::uint32_t>(i);
+        in_cell_order_ = in_cell_order_ && k == i;
+    }
 }
 
 std::vector<std::uint32_t> NeighborGrid::cell_order(std::span<const Vec3> x) const {
@@ -88,9 +92,13 @@ void NeighborGrid::build(std::span<const Vec3> x, std::span<const double> radius
     const std::size_t n = x.size();
     offsets_.assign(n + 1, 0);
 
-    // visit the 27 cells around i and call f(j) for every j > i within range
+    // visit the cells around i and call f(j) for every j > i within range. Particles in cell
+    // order (DemStep sorts them before each build) have every j > i in i's own cell or a later
+    // one: the earlier 13 of the 26 neighbour cells are skipped, half the distance tests
+    const bool half_stencil = in_cell_order_;
     auto for_each_partner = [&](std::size_t i, auto&& f) {
         const auto c = cell_of(x[i]);
+        const std::size_t own = cell_index(c);
         for (int dz = -1; dz <= 1; ++dz) {
             const int cz = c[2] + dz;
             if (cz < 0 || cz >= dims_[2]) continue;
@@ -101,6 +109,7 @@ void NeighborGrid::build(std::span<const Vec3> x, std::span<const double> radius
                     const int cx = c[0] + dx;
                     if (cx < 0 || cx >= dims_[0]) continue;
                     const std::size_t cell = cell_index({cx, cy, cz});
+                    if (half_stencil && cell < own) continue;
                     for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
                         const std::uint32_t j = cell_particles_[k];
                         if (j <= i) continue;

@@ -79,6 +79,7 @@ private:
     std::array<int, 3> axes_{2, 1, 0};
     std::vector<std::uint32_t> cell_start_;      // CSR over cells, size cells + 1
     std::vector<std::uint32_t> cell_particles_;  // particle indices ordered by cell
+    bool in_cell_order_ = false;                 // cell_particles_ is 0, 1, 2, ... (bin())
     std::vector<std::uint32_t> offsets_, partner_, owner_;
     std::vector<std::uint32_t> reverse_offsets_, reverse_slots_;
     std::vector<double> gap_;

@@ -48,6 +48,26 @@ TEST(NeighborGrid, EqualsBruteForceOnRandomConfigurations) {
     }
 }
 
+// Particles already in cell order (as DemStep builds them) take the half stencil; the pairs must
+// be the same
+TEST(NeighborGrid, EqualsBruteForceOnParticlesInCellOrder) {
+    for (std::uint64_t seed : {4u, 5u}) {
+        const Cloud raw = random_cloud(3000, 0.2, seed, 0.02);
+        NeighborGrid g(Vec3::Zero(), Vec3::Constant(0.2), 0.006, 0.002);
+        Cloud c;
+        for (const std::uint32_t i : g.cell_order(raw.x)) {
+            c.x.push_back(raw.x[i]);
+            c.r.push_back(raw.r[i]);
+        }
+        ASSERT_EQ(g.cell_order(c.x).front(), 0u);
+        g.build(c.x, c.r, NeighborGrid::SlotOrder::gap);
+        auto expected = brute_force_pairs(c.x, c.r, 0.002);
+        std::sort(expected.begin(), expected.end());
+        EXPECT_EQ(grid_pairs(g), expected) << "seed " << seed;
+        EXPECT_GT(expected.size(), 1000u);
+    }
+}
+
 TEST(NeighborGrid, FindsPairsOfParticlesOutsideTheDomain) {
     const Cloud c = random_cloud(1500, 0.1, 7, 0.05);
     NeighborGrid g(Vec3::Zero(), Vec3::Constant(0.1), 0.006, 0.002);
