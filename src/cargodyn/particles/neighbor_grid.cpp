@@ -27,10 +27,9 @@ std::array<int, 3> NeighborGrid::cell_of(const Vec3& p) const {
     return c;
 }
 
-std::size_t NeighborGrid::cell_index(const std::array<int, 3>& c) const {
-    return (static_cast<std::size_t>(c[axes_[0]]) * dims_[axes_[1]] + c[axes_[1]]) *
-               dims_[axes_[2]] +
-           c[axes_[2]];
+std::size_t NeighborGrid::cell_index(const std::array<int, 3>& c, const Axes& axes) const {
+    return (static_cast<std::size_t>(c[axes[0]]) * dims_[axes[1]] + c[axes[1]]) * dims_[axes[2]] +
+           c[axes[2]];
 }
 
 bool NeighborGrid::needs_rebuild(std::span<const Vec3> x) const {
@@ -42,7 +41,7 @@ bool NeighborGrid::needs_rebuild(std::span<const Vec3> x) const {
     return moved;
 }
 
-void NeighborGrid::choose_axes(std::span<const Vec3> x) {
+NeighborGrid::Axes NeighborGrid::axes_for(std::span<const Vec3> x) const {
     // the axis the particles span the most cells along varies slowest, the one they span the
     // fewest fastest: a cell's neighbours along the slow axis are then the fewest particles
     // away in the order, so the pair loops read partners that are still in cache (a bed in a
@@ -52,37 +51,45 @@ void NeighborGrid::choose_axes(std::span<const Vec3> x) {
         const auto c = cell_of(p);
         for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], c[d]), hi[d] = std::max(hi[d], c[d]);
     }
-    axes_ = {2, 1, 0};
-    if (x.empty()) return;
+    Axes axes{2, 1, 0};
+    if (x.empty()) return axes;
     // stable: ties keep z slowest, x fastest
-    std::stable_sort(axes_.begin(), axes_.end(),
+    std::stable_sort(axes.begin(), axes.end(),
                      [&](int a, int b) { return hi[a] - lo[a] > hi[b] - lo[b]; });
+    return axes;
+}
+
+bool NeighborGrid::sort_into_cells(std::span<const Vec3> x, const Axes& axes,
+                                   std::vector<std::uint32_t>& cell_start,
+                                   std::vector<std::uint32_t>& cell_particles) const {
+    const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
+    std::vector<std::uint32_t> cell(x.size());
+    cell_start.assign(cells + 1, 0);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        cell[i] = static_cast<std::uint32_t>(cell_index(cell_of(x[i]), axes));
+        ++cell_start[cell[i] + 1];
+    }
+    for (std::size_t c = 0; c < cells; ++c) cell_start[c + 1] += cell_start[c];
+    cell_particles.resize(x.size());
+    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    bool in_order = true;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const std::uint32_t k = fill[cell[i]]++;
+        cell_particles[k] = static_cast<std::uint32_t>(i);
+        in_order = in_order && k == i;
+    }
+    return in_order;
 }
 
 void NeighborGrid::bin(std::span<const Vec3> x) {
-    choose_axes(x);
-    const std::size_t cells = cell_start_.size() - 1;
-    std::vector<std::uint32_t> cell(x.size());
-    std::fill(cell_start_.begin(), cell_start_.end(), 0);
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        cell[i] = static_cast<std::uint32_t>(cell_index(cell_of(x[i])));
-        ++cell_start_[cell[i] + 1];
-    }
-    for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-    cell_particles_.resize(x.size());
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    in_cell_order_ = true;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        const std::uint32_t k = fill[cell[i]]++;
-        cell_particles_[k] = static_cast<std::uint32_t>(i);
-        in_cell_order_ = in_cell_order_ && k == i;
-    }
+    axes_ = axes_for(x);
+    in_cell_order_ = sort_into_cells(x, axes_, cell_start_, cell_particles_);
 }
 
 std::vector<std::uint32_t> NeighborGrid::cell_order(std::span<const Vec3> x) const {
-    NeighborGrid scratch = *this;
-    scratch.bin(x);
-    return scratch.cell_particles_;
+    std::vector<std::uint32_t> start, order;
+    sort_into_cells(x, axes_for(x), start, order);
+    return order;
 }
 
 void NeighborGrid::build(std::span<const Vec3> x, std::span<const double> radius,
@@ -121,7 +128,8 @@ void NeighborGrid::build(std::span<const Vec3> x, std::span<const double> radius
         }
     };
 
-    // pass 1 counts, pass 2 fills: no locks, same result for any thread count
+    // pass 1 counts, pass 2 fills: no locks, same result for any thread count (one pass with
+    // per-chunk buffers measured level on the braking run, docs/benchmarks.md)
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
         std::uint32_t count = 0;

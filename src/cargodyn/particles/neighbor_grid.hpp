@@ -65,9 +65,17 @@ public:
 
 private:
     std::array<int, 3> cell_of(const Vec3& p) const;
-    std::size_t cell_index(const std::array<int, 3>& c) const;
+    using Axes = std::array<int, 3>;
+    std::size_t cell_index(const std::array<int, 3>& c) const { return cell_index(c, axes_); }
+    std::size_t cell_index(const std::array<int, 3>& c, const Axes& axes) const;
     void bin(std::span<const Vec3> x);
-    void choose_axes(std::span<const Vec3> x);
+    /// The axes for bin(): from the one the particles span the most cells along to the fewest.
+    Axes axes_for(std::span<const Vec3> x) const;
+    /// Particle indices by cell (CSR: cell_start, cell_particles) with the cell index in
+    /// `axes` order; true when that order is 0, 1, 2, ...
+    bool sort_into_cells(std::span<const Vec3> x, const Axes& axes,
+                         std::vector<std::uint32_t>& cell_start,
+                         std::vector<std::uint32_t>& cell_particles) const;
     void order_rows_by_gap(std::span<const Vec3> x, std::span<const double> radius);
     void build_transpose();
 
@@ -76,7 +84,7 @@ private:
     double skin_;
     std::array<int, 3> dims_;
     /// Axes from the slowest-varying cell index to the fastest (bin() chooses them).
-    std::array<int, 3> axes_{2, 1, 0};
+    Axes axes_{2, 1, 0};
     std::vector<std::uint32_t> cell_start_;      // CSR over cells, size cells + 1
     std::vector<std::uint32_t> cell_particles_;  // particle indices ordered by cell
     bool in_cell_order_ = false;                 // cell_particles_ is 0, 1, 2, ... (bin())
