@@ -504,18 +504,29 @@ void DemStep::prepare_cross_shares() {
     for (auto& c : cross_) c.clear();
 }
 
+namespace {
+
+/// The partner's share of a pair force, -F; the torque of the tangential force is -(n x F_t)
+/// times the particle's own radius on both sides.
+template <bool rolling>
+[[gnu::always_inline]] inline void take_partner_share(ParticleSet& set, std::uint32_t j,
+                                                      const Vec3& force, const Vec3& arm_torque,
+                                                      const Vec3& roll) {
+    set.force[j] -= force;
+    set.torque[j] += set.radius[j] * arm_torque;
+    if constexpr (rolling) set.torque[j] -= roll;
+}
+
+}  // namespace
+
 template <bool rolling>
 [[gnu::always_inline]] inline void DemStep::add_partner_share(ParticleSet& set,
                                                              const PartnerSink& sink,
                                                              std::uint32_t j, const Vec3& force,
                                                              const Vec3& arm_torque,
                                                              const Vec3& roll) const {
-    // the partner's share, -F; the torque of the tangential force is -(n x F_t) times the
-    // particle's own radius on both sides
     if (j < sink.block_end) {
-        set.force[j] -= force;
-        set.torque[j] += set.radius[j] * arm_torque;
-        if constexpr (rolling) set.torque[j] -= roll;
+        take_partner_share<rolling>(set, j, force, arm_torque, roll);
     } else {
         // the next thread's particle: it may be adding to it now
         sink.cross->push_back({j, force, arm_torque, roll});
@@ -527,11 +538,8 @@ void DemStep::replay_cross_shares(ParticleSet& set) {
     // thread t's owners precede thread t + 1's, so the buffers in descending thread order, each
     // in its own (descending owner) order, continue every partner's sequence as one thread would
     for (std::size_t t = cross_.size(); t-- > 0;)
-        for (const CrossShare& c : cross_[t]) {
-            set.force[c.partner] -= c.force;
-            set.torque[c.partner] += set.radius[c.partner] * c.arm_torque;
-            if constexpr (rolling) set.torque[c.partner] -= c.roll;
-        }
+        for (const CrossShare& c : cross_[t])
+            take_partner_share<rolling>(set, c.partner, c.force, c.arm_torque, c.roll);
 }
 
 template <class Law, bool rolling, class Table>

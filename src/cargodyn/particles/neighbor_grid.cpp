@@ -14,7 +14,6 @@ NeighborGrid::NeighborGrid(const Vec3& domain_min, const Vec3& domain_max, doubl
         // avoid absurd grids for a huge domain of tiny particles
         dims_[d] = std::min(dims_[d], 1024);
     }
-    cell_start_.assign(static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2] + 1, 0);
 }
 
 std::array<int, 3> NeighborGrid::cell_of(const Vec3& p) const {
