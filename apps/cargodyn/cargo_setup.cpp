@@ -138,34 +138,58 @@ cargo::SettlingParams make_settling(const scenario::SettlingConfig& s) {
     return p;
 }
 
+namespace {
+
+/// FNV-1a over bytes: stable across runs and builds (std::hash is not).
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 1469598103934665603ull) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+    return h;
+}
+
+/// A hash of the tank mesh as the cargo sees it, in the tank frame: it changes with the builder's
+/// dimensions, the STL file's contents (not its path) and the reference point the mesh is
+/// shifted by, which is everything about the tank that the settled particles depend on.
+std::uint64_t tank_hash(const Scenario& s) {
+    const auto mesh = make_tank(s);
+    std::uint64_t h = fnv1a(mesh.vertices.data(), mesh.vertices.size() * sizeof(Vec3));
+    h = fnv1a(mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]), h);
+    return fnv1a(mesh.region.data(), mesh.region.size() * sizeof(int), h);
+}
+
+}  // namespace
+
 std::string fingerprint(const Scenario& s) {
+    // Every input that changes the settled state, and nothing else (not the run's duration, its
+    // motion, vehicle or output): the tank as meshed in the tank frame, the fill, the particle
+    // model and the settling. The shape's numbers stay readable beside the mesh hash.
     const auto& t = s.tank;
+    const std::string tank = fmt::format(
+        "tank shape={} l={} w={} h={} r={} n={} baffle={} seg={} mesh={:016x}", static_cast<int>(t.shape),
+        t.length, t.width, t.height, t.radius, t.compartments, t.baffle_thickness, t.segments, tank_hash(s));
+    const std::string settling =
+        fmt::format("settling v2 c={} thr={} tmax={} tmin={}", s.settling.damping_boost,
+                    s.settling.energy_rate_threshold, s.settling.max_time, s.settling.min_time);
     if (s.cargo.model == scenario::CargoModelKind::liquid) {
         const auto& l = s.cargo.liquid;
         return fmt::format(
-            "tank shape={} l={} w={} h={} r={} n={} baffle={} seg={} mesh={}; cargo liquid "
-            "fill={} mass={}; sph dx={} rho={} c0={} gamma={} kernel={} h/dx={} alpha={} "
-            "delta={} nu={} C={} wall={} kw={} zw={}; settling v2 c={} thr={} tmax={} tmin={}",
-            static_cast<int>(t.shape), t.length, t.width, t.height, t.radius, t.compartments,
-            t.baffle_thickness, t.segments, t.mesh.string(), s.cargo.fill_fraction.value_or(-1),
-            s.cargo.mass.value_or(-1), l.spacing, l.density, l.speed_of_sound, l.gamma,
-            static_cast<int>(l.kernel), l.smoothing_ratio, l.artificial_viscosity,
+            "{}; cargo liquid fill={} mass={}; sph dx={} rho={} c0={} gamma={} kernel={} h/dx={} "
+            "alpha={} delta={} nu={} C={} wall={} kw={} zw={}; {}",
+            tank, s.cargo.fill_fraction.value_or(-1), s.cargo.mass.value_or(-1), l.spacing, l.density,
+            l.speed_of_sound, l.gamma, static_cast<int>(l.kernel), l.smoothing_ratio, l.artificial_viscosity,
             l.density_diffusion, l.kinematic_viscosity, l.courant, static_cast<int>(l.wall),
-            l.wall_stiffness_factor, l.wall_damping_ratio, s.settling.damping_boost,
-            s.settling.energy_rate_threshold, s.settling.max_time, s.settling.min_time);
+            l.wall_stiffness_factor, l.wall_damping_ratio, settling);
     }
     const auto& g = s.cargo.granular;
+    // the skin sets when the neighbour lists are rebuilt, and with them the particles' order
+    // and the order of the force sums: it changes the settled state's bits
     return fmt::format(
-        "tank shape={} l={} w={} h={} r={} n={} baffle={} seg={} mesh={}; cargo fill={} mass={} "
-        "jitter={} seed={}; granular r={} rho={} law={} e={} mu={} muw={} mur={} E={} nu={} "
-        "kn={} kt/kn={} dt={}; settling v2 c={} thr={} tmax={} tmin={}",
-        static_cast<int>(t.shape), t.length, t.width, t.height, t.radius, t.compartments,
-        t.baffle_thickness, t.segments, t.mesh.string(), s.cargo.fill_fraction.value_or(-1),
-        s.cargo.mass.value_or(-1), s.cargo.jitter, s.run.seed, g.radius, g.density,
-        static_cast<int>(g.law), g.restitution, g.friction, g.wall_friction, g.rolling_friction,
-        g.young_modulus, g.poisson_ratio, g.normal_stiffness, g.tangential_stiffness_ratio,
-        time_step(s), s.settling.damping_boost, s.settling.energy_rate_threshold,
-        s.settling.max_time, s.settling.min_time);
+        "{}; cargo fill={} mass={} jitter={} seed={}; granular r={} rho={} law={} e={} mu={} muw={} "
+        "mur={} E={} nu={} kn={} kt/kn={} dt={} skin={}; {}",
+        tank, s.cargo.fill_fraction.value_or(-1), s.cargo.mass.value_or(-1), s.cargo.jitter, s.run.seed,
+        g.radius, g.density, static_cast<int>(g.law), g.restitution, g.friction, g.wall_friction,
+        g.rolling_friction, g.young_modulus, g.poisson_ratio, g.normal_stiffness, g.tangential_stiffness_ratio,
+        time_step(s), g.skin, settling);
 }
 
 std::filesystem::path settled_cache_file(const Scenario& s) {
@@ -176,10 +200,8 @@ std::filesystem::path settled_cache_file(const Scenario& s) {
         dir = std::filesystem::path(xdg) / "cargodyn";
     else
         dir = std::filesystem::path(std::getenv("HOME") ? std::getenv("HOME") : "/tmp") / ".cache" / "cargodyn";
-    // FNV-1a of the fingerprint: stable across runs and builds (std::hash is not)
-    std::uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : fingerprint(s)) h = (h ^ c) * 1099511628211ull;
-    return dir / "settled" / fmt::format("{:016x}.ckpt", h);
+    const std::string key = fingerprint(s);
+    return dir / "settled" / fmt::format("{:016x}.ckpt", fnv1a(key.data(), key.size()));
 }
 
 namespace {
