@@ -78,18 +78,22 @@ if(OPENVDB_INCLUDE_DIR AND OPENVDB_LIBRARY AND TBB_LIBRARY AND IMATH_LIBRARY)
 else()
   message(STATUS "OpenVDB not found: no free-surface meshes (scripts/install-deps installs it)")
 endif()
-cargodyn_library(cargodyn_cargo cargo DEPS cargodyn_dem cargodyn_sph)
-cargodyn_library(cargodyn_cosim cosim DEPS cargodyn_cargo cargodyn_io cargodyn_vehicle)
+# cargo: the cargo interface, the engines' wrappers, fills and motions (base); the cargo models
+# that save their state as checkpoints sit above io (cargo_models)
+set(cargo_model_files granular_cargo_model liquid_cargo_model)
+cargodyn_library(cargodyn_cargo cargo EXCLUDE ${cargo_model_files} DEPS cargodyn_dem cargodyn_sph cargodyn_io_base)
+cargodyn_library(cargodyn_cosim cosim DEPS cargodyn_cargo cargodyn_vehicle)
 find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
 target_include_directories(cargodyn_cosim PUBLIC ${ASIO_INCLUDE_DIR})
 cargodyn_library(cargodyn_io io EXCLUDE ${io_base_files} DEPS cargodyn_io_base cargodyn_cargo)
+cargodyn_library(cargodyn_cargo_models cargo FILES ${cargo_model_files} DEPS cargodyn_cargo cargodyn_io)
 cargodyn_library(cargodyn_scenario scenario EXCLUDE ${toml_files} "vehicle_.*"
   DEPS cargodyn_toml cargodyn_cargo)
 
 add_executable(cargodyn ${PROJECT_SOURCE_DIR}/apps/cargodyn/main.cpp)
 file(GLOB app_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/cargodyn/*.cpp)
 target_sources(cargodyn PRIVATE ${app_sources})
-target_link_libraries(cargodyn PRIVATE cargodyn_scenario cargodyn_io CLI11::CLI11)
+target_link_libraries(cargodyn PRIVATE cargodyn_scenario cargodyn_cargo_models CLI11::CLI11)
 target_compile_definitions(cargodyn PRIVATE
   CARGODYN_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 

@@ -36,10 +36,10 @@ cargodyn_test_folder(unit/cargo unit cargodyn_cargo)
 cargodyn_test_folder(unit/io unit cargodyn_io)
 cargodyn_test_folder(unit/scenario unit cargodyn_scenario)
 cargodyn_test_folder(unit/sph unit cargodyn_sph)
-cargodyn_test_folder(unit/cosim unit cargodyn_cosim)
+cargodyn_test_folder(unit/cosim unit cargodyn_cosim cargodyn_cargo_models)
 cargodyn_test_folder(validation/dem validation cargodyn_cargo)
 # small quasi-2D scenes (at most 1,600 particles): one thread each, as ctest runs them side by side
 cargodyn_test_folder(validation/sph validation cargodyn_cargo cargodyn_io
                      ENVIRONMENT OMP_NUM_THREADS=1)
-cargodyn_test_folder(validation/cosim validation cargodyn_cosim cargodyn_vehicle_scenario)
+cargodyn_test_folder(validation/cosim validation cargodyn_cosim cargodyn_cargo_models cargodyn_vehicle_scenario)
 cargodyn_test_folder(integration integration cargodyn_scenario cargodyn_io)

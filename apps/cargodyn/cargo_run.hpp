@@ -1,17 +1,17 @@
 // The cargo-alone run: a settled cargo driven by a prescribed tank motion, written to a run
 // directory (time series, summary, VTK frames, checkpoints, figures). One loop serves every cargo
-// model; a model adds its own columns, summary fields, frames and checkpoint through
-// PrescribedMotionCargo (the granular one here, the liquid one in liquid_run.cpp).
+// model through cargo::CargoModel: the run owns the columns and summary fields every model
+// shares (time, wrench, kinetic energy, centre of gravity, tank motion, force peaks); the model
+// offers its own columns, summary fields, frames and checkpoint.
 #pragma once
 
 #include "cargo_setup.hpp"
-#include "cargodyn/io/csv_writer.hpp"
-#include "cargodyn/io/json_writer.hpp"
 #include "cargodyn/io/run_directory.hpp"
+#include "cargodyn/io/vtk_writer.hpp"
 
 #include <filesystem>
+#include <map>
 #include <string>
-#include <vector>
 
 namespace cargodyn::app {
 
@@ -21,70 +21,43 @@ struct RunReport {
     double microseconds_per_particle_step = 0.0;
 };
 
-/// The mean wall wrench of the cargo over one sample span, in both frames [N, N m, about the
-/// tank-frame origin].
-struct SampleWrench {
-    Wrench tank;
-    Wrench world;
-};
+/// Run the scenario's [motion] for [run] duration on `cargo`, writing into `dir`:
+/// timeseries.csv, frames, final.ckpt and summary.json (with the settling `facts`).
+RunReport run_prescribed_motion(const scenario::Scenario& s, cargo::CargoModel& cargo,
+                                const cargo::SettlingFacts& facts, io::RunDirectory& dir, bool quiet);
 
-/// A cargo model as the prescribed-motion run sees it. The run owns the loop, the columns and
-/// summary fields every model shares (time, wrench, kinetic energy, centre of mass, tank motion,
-/// force peaks); the model adds its own. Called once per sample, never per particle.
-class PrescribedMotionCargo {
+/// Write the settled state and its description into `dir`: settled.ckpt, tank.vtp, settle.json.
+void write_settled_state(const scenario::Scenario& s, const SettledCargo& settled, io::RunDirectory& dir);
+
+/// The frames of a run: SERIES/STEM_NNNNN.vtp in the run directory, each series listed in its
+/// SERIES.pvd (written from the first frame on).
+class RunFrames final : public cargo::FrameSink {
 public:
-    virtual ~PrescribedMotionCargo() = default;
+    explicit RunFrames(io::RunDirectory& dir) : dir_(dir) {}
+    std::filesystem::path next_frame(const std::string& series, const std::string& stem, double time) override;
 
-    virtual const particles::ParticleSet& particles() const = 0;
-    virtual std::size_t steps_taken() const = 0;
-    /// Shown by the progress bar ("running 3500 particles").
-    virtual std::string progress_label() const = 0;
-    /// The model's columns, written between the centre of mass and the tank position.
-    virtual std::vector<io::CsvColumn> model_columns() const = 0;
-
-    /// Advance to time `t` [s] under `motion`.
-    virtual SampleWrench advance(double t, const cargo::MotionFunction& motion) = 0;
-    /// Append the values of model_columns() at the current state to `row`, and track their peaks
-    /// for add_summary_tail().
-    virtual void record_sample(std::vector<double>& row) = 0;
-    /// Write one output frame (particles, and whatever else the model draws) at the cargo's time.
-    virtual void write_frame() = 0;
-    /// Write the current state as a checkpoint the model can restart from.
-    virtual void write_checkpoint(const std::filesystem::path& file,
-                                  const std::string& fingerprint) const = 0;
-
-    /// summary.json fields after the name: what the cargo is, its mass and its time step.
-    virtual void add_summary_head(io::JsonValue& summary, const RunReport& report,
-                                  double duration) const = 0;
-    /// summary.json fields after the cargo weight: the model's peaks and its stage shares.
-    virtual void add_summary_tail(io::JsonValue& summary) const = 0;
+private:
+    struct Series {
+        io::PvdIndex index;
+        int frames = 0;
+    };
+    io::RunDirectory& dir_;
+    std::map<std::string, Series> series_;
 };
 
-/// Run the scenario's [motion] for [run] duration on `settled`, writing into `dir`.
-RunReport run_prescribed_motion(const scenario::Scenario& s, SettledCargo& settled,
-                                io::RunDirectory& dir, bool quiet);
+/// Frames at a fixed rate of the cargo's clock: one at the first call, then one whenever the
+/// cargo has reached the next multiple of the frame interval (none when the rate is 0).
+class FrameClock {
+public:
+    FrameClock(io::RunDirectory& dir, double frames_per_second)
+        : frames_(dir), every_(frames_per_second > 0 ? 1.0 / frames_per_second : 0.0) {}
+    void maybe_write(const cargo::CargoModel& cargo);
 
-/// The loop of run_prescribed_motion for any cargo model: timeseries.csv, frames, final.ckpt
-/// and summary.json (with the settling facts of `settled`).
-RunReport run_prescribed_motion(const scenario::Scenario& s, const SettledCargo& settled,
-                                PrescribedMotionCargo& cargo, io::RunDirectory& dir, bool quiet);
-
-/// Each stage's share of the time a step has spent, by stage name [-]; `Step` is dem::DemStep or
-/// sph::SphStep, `Stage` its stage enum.
-template <class Stage, class Step>
-io::JsonValue stage_shares(const Step& step) {
-    io::JsonValue shares = io::JsonValue::object();
-    double total = 0.0;
-    for (double seconds : step.stage_seconds()) total += seconds;
-    for (int k = 0; k < static_cast<int>(Stage::count); ++k)
-        shares[stage_name(static_cast<Stage>(k))] =
-            total > 0 ? step.stage_seconds()[k] / total : 0.0;
-    return shares;
-}
-
-/// Write the settled state and its description (settle.json) into `dir`.
-void write_settled_state(const scenario::Scenario& s, const SettledCargo& settled,
-                         io::RunDirectory& dir);
+private:
+    RunFrames frames_;
+    double every_;
+    int count_ = 0;
+};
 
 /// Draw the figures of a finished run directory with tools/plot_cargo.py; false if it failed.
 bool draw_figures(const std::filesystem::path& run_dir, bool quiet);

@@ -1,5 +1,8 @@
 #include "cargo_setup.hpp"
 
+#include "cargodyn/cargo/granular_cargo_model.hpp"
+#include "cargodyn/cargo/liquid_cargo_model.hpp"
+#include "cargodyn/cargo/rigid_cargo_model.hpp"
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/core/progress.hpp"
 #include "cargodyn/geometry/stl.hpp"
@@ -104,12 +107,8 @@ cargo::LiquidFillSpec make_liquid_fill(const Scenario& s) {
     return f;
 }
 
-const particles::ParticleSet& settled_particles(const SettledCargo& settled) {
-    return settled.liquid ? settled.liquid->particles() : settled.cargo->particles();
-}
-
 double time_step(const Scenario& s) {
-    if (s.cargo.model == scenario::CargoModelKind::liquid) return 0.0;  // adaptive (sph.md)
+    if (s.cargo.settles_as == scenario::CargoModelKind::liquid) return 0.0;  // adaptive (sph.md)
     const auto& g = s.cargo.granular;
     if (g.time_step) return *g.time_step;
     return dem::stable_time_step(make_dem_config(g), g.radius, g.time_step_safety);
@@ -170,7 +169,7 @@ std::string fingerprint(const Scenario& s) {
     const std::string settling =
         fmt::format("settling v2 c={} thr={} tmax={} tmin={}", s.settling.damping_boost,
                     s.settling.energy_rate_threshold, s.settling.max_time, s.settling.min_time);
-    if (s.cargo.model == scenario::CargoModelKind::liquid) {
+    if (s.cargo.settles_as == scenario::CargoModelKind::liquid) {
         const auto& l = s.cargo.liquid;
         return fmt::format(
             "{}; cargo liquid fill={} mass={}; sph dx={} rho={} c0={} gamma={} kernel={} h/dx={} "
@@ -246,31 +245,34 @@ SettledCargo make_settled_liquid(const Scenario& s, bool quiet) {
     SettledCargo out;
     const auto cache = settled_cache_file(s);
     const auto source = settled_source(
-        s, cache, [&] { return io::read_liquid_checkpoint(cache).fingerprint; }, out.from_cache);
+        s, cache, [&] { return io::read_liquid_checkpoint(cache).fingerprint; }, out.facts.from_cache);
     if (source) {
         auto checkpoint = io::read_liquid_checkpoint(*source);
-        out.liquid = std::make_unique<cargo::LiquidCargo>(tank, std::move(checkpoint.state), config);
-        out.liquid->set_time(0.0);
-        out.from_checkpoint = true;
-        out.settling.converged = true;
+        auto liquid = std::make_unique<cargo::LiquidCargo>(tank, std::move(checkpoint.state), config);
+        liquid->set_time(0.0);
+        out.model = std::make_unique<cargo::LiquidCargoModel>(std::move(liquid));
+        out.facts.from_checkpoint = true;
+        out.facts.converged = true;
         return out;
     }
-    out.liquid = std::make_unique<cargo::LiquidCargo>(
-        tank, cargo::fill_liquid(tank, config, make_liquid_fill(s)), config);
+    auto liquid = std::make_unique<cargo::LiquidCargo>(tank, cargo::fill_liquid(tank, config, make_liquid_fill(s)),
+                                                       config);
     const auto params = make_settling(s.settling);
-    Progress progress(fmt::format("settling {} SPH particles", out.liquid->particles().size()),
-                      params.max_time, quiet);
-    out.settling = cargo::settle(*out.liquid, params, [&](double t) { progress.update(t); });
+    Progress progress(fmt::format("settling {} SPH particles", liquid->particles().size()), params.max_time,
+                      quiet);
+    const auto settling = cargo::settle(*liquid, params, [&](double t) { progress.update(t); });
     progress.finish();
     finish_settling(
-        cache, [&] { io::write_liquid_checkpoint(cache, *out.liquid, fingerprint(s)); }, out.settling, params, quiet);
+        cache, [&] { io::write_liquid_checkpoint(cache, *liquid, fingerprint(s)); }, settling, params, quiet);
+    out.facts = {settling.time, settling.converged, settling.kinetic_energy, false, false};
+    out.model = std::make_unique<cargo::LiquidCargoModel>(std::move(liquid));
     return out;
 }
 
 }  // namespace
 
 SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
-    if (s.cargo.model == scenario::CargoModelKind::liquid) return make_settled_liquid(s, quiet);
+    if (s.cargo.settles_as == scenario::CargoModelKind::liquid) return make_settled_liquid(s, quiet);
     const auto tank = make_tank(s);
     const auto config = make_dem_config(s.cargo.granular);
     const double dt = time_step(s);
@@ -282,27 +284,33 @@ SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
             std::ifstream in(cache, std::ios::binary);
             return io::read_checkpoint(in, cache.string()).fingerprint;
         },
-        out.from_cache);
+        out.facts.from_cache);
     if (source) {
         auto checkpoint = io::read_checkpoint(*source);
         auto set = checkpoint.particles;
-        out.cargo = std::make_unique<cargo::ParticleCargo>(tank, std::move(set), config, dt);
-        io::restore_checkpoint(*out.cargo, std::move(checkpoint));
-        out.cargo->set_time(0.0);
-        out.from_checkpoint = true;
-        out.settling.converged = true;
+        auto particles = std::make_unique<cargo::ParticleCargo>(tank, std::move(set), config, dt);
+        io::restore_checkpoint(*particles, std::move(checkpoint));
+        particles->set_time(0.0);
+        out.model = std::make_unique<cargo::GranularCargoModel>(std::move(particles));
+        out.facts.from_checkpoint = true;
+        out.facts.converged = true;
         return out;
     }
-    auto set = cargo::fill_lattice(tank, make_fill(s));
-    out.cargo = std::make_unique<cargo::ParticleCargo>(tank, std::move(set), config, dt);
+    auto particles = std::make_unique<cargo::ParticleCargo>(tank, cargo::fill_lattice(tank, make_fill(s)), config, dt);
     const auto params = make_settling(s.settling);
-    Progress progress(fmt::format("settling {} particles", out.cargo->particles().size()),
-                      params.max_time, quiet);
-    out.settling = cargo::settle(*out.cargo, params, [&](double t) { progress.update(t); });
+    Progress progress(fmt::format("settling {} particles", particles->particles().size()), params.max_time, quiet);
+    const auto settling = cargo::settle(*particles, params, [&](double t) { progress.update(t); });
     progress.finish();
     finish_settling(
-        cache, [&] { io::write_checkpoint(cache, *out.cargo, fingerprint(s)); }, out.settling, params, quiet);
+        cache, [&] { io::write_checkpoint(cache, *particles, fingerprint(s)); }, settling, params, quiet);
+    out.facts = {settling.time, settling.converged, settling.kinetic_energy, false, false};
+    out.model = std::make_unique<cargo::GranularCargoModel>(std::move(particles));
     return out;
+}
+
+std::unique_ptr<cargo::CargoModel> make_cargo_model(const Scenario& s, SettledCargo settled) {
+    if (s.cargo.model != scenario::CargoModelKind::rigid) return std::move(settled.model);
+    return std::make_unique<cargo::RigidCargoModel>(settled.model->properties(), *settled.model->tank());
 }
 
 }  // namespace cargodyn::app

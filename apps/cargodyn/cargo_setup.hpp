@@ -1,7 +1,9 @@
 // From scenario structs to the objects the cargo side runs with: tank mesh, DEM configuration,
-// fill, time step, prescribed motion. The glue between scenario/ and cargo/.
+// fill, time step, prescribed motion, and the cargo model itself. The glue between scenario/ and
+// cargo/.
 #pragma once
 
+#include "cargodyn/cargo/cargo_model.hpp"
 #include "cargodyn/cargo/lattice_fill.hpp"
 #include "cargodyn/cargo/liquid_cargo.hpp"
 #include "cargodyn/cargo/particle_cargo.hpp"
@@ -27,18 +29,12 @@ cargo::SettlingParams make_settling(const scenario::SettlingConfig& s);
 /// Identifies a settled state: everything that went into filling and settling it.
 std::string fingerprint(const scenario::Scenario& s);
 
-/// A settled cargo: from the scenario's checkpoint, or filled and settled now. Exactly one of
-/// `cargo` (granular, rigid) and `liquid` (model = "liquid") is set.
+/// A settled particle cargo (granular or liquid, as the scenario's cargo settles: a rigid cargo
+/// settles as the particle model its table describes), and how it came to be.
 struct SettledCargo {
-    std::unique_ptr<cargo::ParticleCargo> cargo;
-    std::unique_ptr<cargo::LiquidCargo> liquid;
-    cargo::SettlingResult settling;  ///< time 0 and converged when loaded from a checkpoint
-    bool from_checkpoint = false;  ///< loaded, from the scenario's checkpoint or the cache
-    bool from_cache = false;       ///< loaded from the settled-state cache
+    std::unique_ptr<cargo::CargoModel> model;
+    cargo::SettlingFacts facts;  ///< time 0 and converged when loaded from a checkpoint
 };
-
-/// The particle set of whichever cargo it holds.
-const particles::ParticleSet& settled_particles(const SettledCargo& settled);
 
 /// Where the settled state of a scenario is cached: $CARGODYN_CACHE_DIR, else
 /// $XDG_CACHE_HOME/cargodyn, else ~/.cache/cargodyn; the file is named by the fingerprint.
@@ -46,5 +42,10 @@ std::filesystem::path settled_cache_file(const scenario::Scenario& s);
 /// The scenario's checkpoint, else a cached settled state of the same fingerprint, else fill and
 /// settle now (and cache the result).
 SettledCargo make_settled_cargo(const scenario::Scenario& s, bool quiet);
+
+/// The scenario's cargo model from its settled state: the settled particles themselves, or for
+/// model = "rigid" their rigid twin (same mass, centre of gravity and inertia). The one place
+/// that asks which kind a cargo is.
+std::unique_ptr<cargo::CargoModel> make_cargo_model(const scenario::Scenario& s, SettledCargo settled);
 
 }  // namespace cargodyn::app

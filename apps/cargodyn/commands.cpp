@@ -89,13 +89,10 @@ int run(const std::filesystem::path& file, const std::filesystem::path& out,
         if (!options.quiet) fmt::print("results in {}\n", out.string());
         return 0;
     }
-    if (s.has_vehicle) {  // the truck with a particle cargo, or with its rigid twin
+    if (s.has_vehicle) {  // the truck with its cargo, whichever model it is
         CoupledReport coupled;
         in_run_directory(out, [&](io::RunDirectory& dir) { coupled = run_coupled(s, dir, options.quiet); });
-        if (!options.quiet && coupled.intervals == 0)
-            fmt::print("the truck with the cargo's rigid twin in {:.1f} s; results in {}\n", coupled.wall_seconds,
-                       out.string());
-        else if (!options.quiet)
+        if (!options.quiet)
             fmt::print("{} exchange intervals in {:.1f} s (cargo {:.1f} s, coupling {:.2f} s); results in {}\n",
                        coupled.intervals, coupled.wall_seconds, coupled.cargo_seconds,
                        coupled.coupling_seconds, out.string());
@@ -105,7 +102,9 @@ int run(const std::filesystem::path& file, const std::filesystem::path& out,
     in_run_directory(out, [&](io::RunDirectory& dir) {
         auto settled = make_settled_cargo(s, options.quiet);
         write_settled_state(s, settled, dir);
-        report = run_prescribed_motion(s, settled, dir, options.quiet);
+        const auto facts = settled.facts;
+        const auto cargo = make_cargo_model(s, std::move(settled));
+        report = run_prescribed_motion(s, *cargo, facts, dir, options.quiet);
         if (s.output.figures && !draw_figures(dir.temporary(), options.quiet))
             fmt::print(stderr, "cargodyn: warning: the figures could not be drawn (see "
                                "tools/plot_cargo.py); the results are complete\n");

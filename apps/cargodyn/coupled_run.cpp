@@ -3,17 +3,13 @@
 #include "coupled_run.hpp"
 
 #include "cargo_run.hpp"
-#include "liquid_run.hpp"
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/core/progress.hpp"
 #include "cargodyn/cosim/coupler.hpp"
-#include "cargodyn/cosim/liquid_cargo_model.hpp"
-#include "cargodyn/cosim/particle_cargo_model.hpp"
 #include "cargodyn/cosim/tcp_client.hpp"
 #include "cargodyn/cosim/tcp_server.hpp"
 #include "cargodyn/io/csv_writer.hpp"
 #include "cargodyn/io/json_writer.hpp"
-#include "cargodyn/io/vtk_writer.hpp"
 #include "cargodyn/scenario/coupling_config.hpp"
 #include "cargodyn/scenario/vehicle_run.hpp"
 #include "cargodyn/vehicle/manoeuvre.hpp"
@@ -48,17 +44,10 @@ void write_exchanges(const std::vector<cosim::ExchangeRecord>& records, const st
     csv.flush();
 }
 
-/// The cargo side of a coupled run: the particle model here, or the TCP client to `cargodyn serve`.
-struct CargoSide {
-    std::unique_ptr<cosim::CargoModel> model;
-    const cosim::ParticleCargoModel* local = nullptr;  ///< for particle frames; null over TCP
-    const cosim::LiquidCargoModel* liquid = nullptr;   ///< the same for a liquid cargo
-    cosim::CargoProperties properties;
-};
-
-CargoSide open_cargo_side(const scenario::Scenario& s, const scenario::CouplingConfig& coupling,
-                          io::RunDirectory& dir, bool quiet) {
-    CargoSide side;
+/// The cargo side of a coupled run: the scenario's cargo model here (particles or their rigid
+/// twin), or the TCP client to `cargodyn serve` for a particle cargo with transport = "tcp".
+std::unique_ptr<cargo::CargoModel> open_cargo_side(const scenario::Scenario& s, const scenario::CouplingConfig& coupling,
+                                                   io::RunDirectory& dir, bool quiet) {
     if (coupling.transport == scenario::Transport::tcp && s.cargo.model != scenario::CargoModelKind::rigid) {
         cosim::ClientOptions o;
         o.host = coupling.host;
@@ -67,60 +56,12 @@ CargoSide open_cargo_side(const scenario::Scenario& s, const scenario::CouplingC
         o.exchange_interval = coupling.exchange_interval;
         o.reply_timeout = coupling.timeout;
         if (!quiet) fmt::print("connecting to the cargo server at {}:{}\n", o.host, o.port);
-        side.model = std::make_unique<cosim::TcpCargoClient>(o);
-        side.properties = side.model->properties();
-        return side;
+        return std::make_unique<cosim::TcpCargoClient>(o);
     }
-    // a rigid cargo is the twin of the particle cargo its table describes: settle (or take from
-    // the cache) exactly that one
-    scenario::Scenario particles = s;
-    particles.cargo.model = s.cargo.settles_as;
-    auto settled = make_settled_cargo(particles, quiet);
-    write_settled_state(particles, settled, dir);
-    if (settled.liquid) {
-        auto liquid = std::make_unique<cosim::LiquidCargoModel>(std::move(settled.liquid));
-        side.properties = liquid->properties();
-        side.liquid = liquid.get();
-        side.model = std::move(liquid);
-        return side;
-    }
-    auto local = std::make_unique<cosim::ParticleCargoModel>(std::move(settled.cargo));
-    side.properties = local->properties();
-    side.local = local.get();
-    side.model = std::move(local);
-    return side;
+    auto settled = make_settled_cargo(s, quiet);
+    write_settled_state(s, settled, dir);
+    return make_cargo_model(s, std::move(settled));
 }
-
-/// Particle frames at the output rate, from the exchange points (in-process runs only).
-class FrameWriter {
-public:
-    FrameWriter(io::RunDirectory& dir, double frames_per_second)
-        : dir_(dir), every_(frames_per_second > 0 ? 1.0 / frames_per_second : 0.0) {
-        if (every_ > 0) pvd_.emplace(dir.path("particles.pvd"));
-    }
-    void maybe_write(const cosim::ParticleCargoModel& model) {
-        const double t = model.time();
-        if (every_ <= 0 || t + 1e-12 < frame_ * every_) return;
-        const auto& p = model.cargo().particles();
-        const std::string name = fmt::format("particles/frame_{:05d}.vtp", frame_++);
-        std::vector<std::uint64_t> id(p.id.begin(), p.id.end());
-        io::write_particles_vtp(dir_.path(name), p.x, p.radius, p.v, id);
-        pvd_->add(t, name);
-    }
-    void maybe_write(const cosim::LiquidCargoModel& model) {
-        if (every_ <= 0 || model.time() + 1e-12 < frame_ * every_) return;
-        if (!liquid_) liquid_.emplace(dir_);
-        liquid_->write(model.cargo());
-        ++frame_;
-    }
-
-private:
-    io::RunDirectory& dir_;
-    double every_;
-    int frame_ = 0;
-    std::optional<io::PvdIndex> pvd_;
-    std::optional<LiquidFrames> liquid_;
-};
 
 const char* model_name(scenario::CargoModelKind kind) {
     switch (kind) {
@@ -131,7 +72,7 @@ const char* model_name(scenario::CargoModelKind kind) {
     return "?";
 }
 
-void write_cosim_json(const CoupledReport& report, const cosim::CargoProperties& properties,
+void write_cosim_json(const CoupledReport& report, const cargo::CargoProperties& properties,
                       scenario::CargoModelKind model, const scenario::CouplingConfig& coupling, double simulated,
                       const std::filesystem::path& file) {
     io::JsonValue o = io::JsonValue::object();
@@ -158,14 +99,13 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
     const auto start = std::chrono::steady_clock::now();
     auto vehicle = scenario::load_vehicle_scenario(s.file);
     const auto coupling = scenario::load_coupling(s.file);
-    auto side = open_cargo_side(s, coupling, dir, quiet);
+    const auto cargo = open_cargo_side(s, coupling, dir, quiet);
 
     // the vehicle carries the settled cargo's rigid twin: same mass, centre and inertia
-    const auto& properties = side.properties;
+    const auto properties = cargo->properties();
     vehicle.truck.tank.cargo = cosim::equivalent_rigid_body(properties, vehicle.truck.tank.reference_point);
-    const bool particles = s.cargo.model != scenario::CargoModelKind::rigid;
-    if (particles && !coupling.rigid_split) {
-        // a cargo body of negligible mass and inertia; the whole particle wrench goes across.
+    if (!coupling.rigid_split) {
+        // a cargo body of negligible mass and inertia; the whole cargo wrench goes across.
         // Known limit: the suspension's design position is then that of an empty truck.
         auto& body = vehicle.truck.tank.cargo;
         body.mass *= 1e-6, body.inertia *= 1e-6, body.products *= 1e-6;
@@ -177,32 +117,25 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
                        properties.mass);
     }
 
+    cosim::CouplerConfig config;
+    config.exchange_interval = coupling.exchange_interval;
+    config.rigid_split = coupling.rigid_split;
+    cosim::Coupler coupler(*cargo, config, properties);
+    FrameClock frames(dir, s.output.frames_per_second);
+    Progress progress("coupled run, " + cargo->label(), vehicle.manoeuvre.time_limit, quiet);
+    const auto hook = [&](vehicle::Truck& truck) {
+        coupler.before_vehicle_step(truck);
+        frames.maybe_write(*cargo);
+        progress.update(truck.time());
+    };
+    const auto result = vehicle::run_manoeuvre(vehicle.truck, vehicle.manoeuvre, vehicle.driver, hook);
+    progress.finish();
+    cargo->finish();
+    write_exchanges(coupler.records(), dir.path("cargo_wrench.csv"), vehicle.csv_precision);
     CoupledReport report;
-    vehicle::ManoeuvreResult result;
-    if (!particles) {
-        result = vehicle::run_manoeuvre(vehicle.truck, vehicle.manoeuvre, vehicle.driver);
-    } else {
-        cosim::CouplerConfig config;
-        config.exchange_interval = coupling.exchange_interval;
-        config.rigid_split = coupling.rigid_split;
-        cosim::Coupler coupler(*side.model, config, properties);
-        FrameWriter frames(dir, s.output.frames_per_second);
-        Progress progress(fmt::format("coupled run, {} particles", properties.particles),
-                          vehicle.manoeuvre.time_limit, quiet);
-        const auto hook = [&](vehicle::Truck& truck) {
-            coupler.before_vehicle_step(truck);
-            if (side.local) frames.maybe_write(*side.local);
-            if (side.liquid) frames.maybe_write(*side.liquid);
-            progress.update(truck.time());
-        };
-        result = vehicle::run_manoeuvre(vehicle.truck, vehicle.manoeuvre, vehicle.driver, hook);
-        progress.finish();
-        write_exchanges(coupler.records(), dir.path("cargo_wrench.csv"), vehicle.csv_precision);
-        report.cargo_seconds = coupler.cargo_seconds();
-        report.coupling_seconds = coupler.coupling_seconds();
-        report.intervals = coupler.intervals();
-        if (auto* client = dynamic_cast<cosim::TcpCargoClient*>(side.model.get())) client->close();
-    }
+    report.cargo_seconds = coupler.cargo_seconds();
+    report.coupling_seconds = coupler.coupling_seconds();
+    report.intervals = coupler.intervals();
     report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     scenario::write_vehicle_timeseries(result, dir.path("timeseries.csv"), vehicle.csv_precision);
@@ -214,10 +147,7 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
 
 void serve_cargo(const scenario::Scenario& s, const ServeOptions& options) {
     const auto coupling = scenario::load_coupling(s.file);
-    if (!s.has_cargo || s.cargo.model == scenario::CargoModelKind::rigid)
-        throw ScenarioError(fmt::format("{}: [cargo] model: expected a particle cargo to serve, found \"rigid\"",
-                                        s.file.string()));
-    auto settled = make_settled_cargo(s, options.quiet);
+    const auto settled = make_cargo_model(s, make_settled_cargo(s, options.quiet));
     cosim::ServerOptions o;
     o.address = options.address;
     o.port = static_cast<std::uint16_t>(options.port);
@@ -225,15 +155,10 @@ void serve_cargo(const scenario::Scenario& s, const ServeOptions& options) {
     o.exchange_interval = options.accept_client_interval ? 0.0 : coupling.exchange_interval;
     o.max_sessions = options.max_sessions;
     o.quiet = options.quiet;
+    // 0 for a cargo that steps adaptively (liquid) or not at all (rigid)
+    o.cargo_time_step = settled->fixed_time_step();
     // every session starts from the settled state, whatever the previous one did
-    if (settled.liquid) {  // the liquid steps adaptively: no fixed time step in the handshake
-        const cosim::LiquidCargoModel settled_liquid(std::move(settled.liquid));
-        cosim::serve(o, [&] { return std::unique_ptr<cosim::CargoModel>(settled_liquid.clone()); });
-        return;
-    }
-    const cosim::ParticleCargoModel settled_model(std::move(settled.cargo));
-    o.cargo_time_step = settled_model.cargo().time_step();
-    cosim::serve(o, [&] { return std::unique_ptr<cosim::CargoModel>(settled_model.clone()); });
+    cosim::serve(o, [&] { return settled->clone(); });
 }
 
 }  // namespace cargodyn::app

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <vector>
+
 #include <filesystem>
 
 namespace cargodyn {
@@ -78,7 +81,22 @@ TEST_F(CoupledCli, RunWritesEveryResultAndCachesTheSettledState) {
     ASSERT_EQ(r2.exit_code, 0) << r2.output;
     EXPECT_NE(read_file(rigid / "settle.json").find("\"from_cache\": true"), std::string::npos);
     EXPECT_NE(read_file(rigid / "cosim.json").find("\"cargo_model\": \"rigid\""), std::string::npos);
-    EXPECT_FALSE(fs::exists(rigid / "cargo_wrench.csv"));
+    // the rigid twin goes through the same coupler as the particles; its wrench is exactly the
+    // one the coupler subtracts (the vehicle carries that body itself), so the vehicle gets zero
+    std::istringstream rows(read_file(rigid / "cargo_wrench.csv"));
+    std::string line;
+    std::getline(rows, line);  // header
+    int checked = 0;
+    while (std::getline(rows, line)) {
+        std::vector<double> v;
+        std::istringstream fields(line);
+        for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
+        ASSERT_EQ(v.size(), 22u) << line;
+        for (int k = 1; k <= 6; ++k) ASSERT_EQ(v[k], v[k + 6]) << "cargo and rigid differ: " << line;
+        for (int k = 13; k <= 18; ++k) ASSERT_EQ(v[k], 0.0) << "applied is not zero: " << line;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 599);
 }
 
 TEST_F(CoupledCli, TcpRunEqualsTheInProcessRunBitForBit) {

@@ -3,7 +3,7 @@
 // small box tank.
 // Reference: the same scenario run in one process (`cargodyn run`, transport "in_process").
 // Tolerance: none, the result files must be byte-identical. The protocol carries doubles as their
-// IEEE bits (docs/cosim-protocol.md) and both sides run the same LiquidCargoModel on one thread
+// IEEE bits (docs/cosim-protocol.md) and both sides run the same cargo::LiquidCargoModel on one thread
 // from the same settled state: the in-process run settles it, the server takes it from the cache
 // (the path that once differed: a freshly settled liquid kept its settling neighbour lists).
 #include "support/cli_runner.hpp"

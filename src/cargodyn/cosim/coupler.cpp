@@ -1,7 +1,7 @@
 #include "cargodyn/cosim/coupler.hpp"
 
 #include "cargodyn/core/error.hpp"
-#include "cargodyn/cosim/rigid_cargo.hpp"
+#include "cargodyn/cargo/rigid_cargo_model.hpp"
 
 #include <fmt/core.h>
 
@@ -15,7 +15,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 }  // namespace
 
-Coupler::Coupler(CargoModel& cargo, const CouplerConfig& config, const CargoProperties& rigid)
+Coupler::Coupler(cargo::CargoModel& cargo, const CouplerConfig& config, const cargo::CargoProperties& rigid)
     : cargo_(cargo), config_(config), rigid_(rigid) {
     if (!(config.exchange_interval > 0.0))
         throw SimulationError("co-simulation: the exchange interval must be positive");
@@ -39,14 +39,14 @@ void Coupler::before_vehicle_step(vehicle::Truck& truck) {
         // exchange, so that the loaded truck does not start from an unloaded tank
         truck.set_cargo_wrench(config_.rigid_split
                                    ? Wrench{}
-                                   : rigid_cargo_wrench(rigid_, start_motion_, config_.gravity_world));
+                                   : cargo::rigid_cargo_wrench(rigid_, start_motion_, config_.gravity_world));
         coupling_seconds_ += seconds_since(start);
         return;
     }
     // exchange when the vehicle has reached the end of the interval
     if (t < interval_start_ + config_.exchange_interval - 0.5 * truck.timestep()) return;
 
-    TankMotionInterval interval{interval_start_, t, start_motion_, truck.tank_motion()};
+    cargo::TankMotionInterval interval{interval_start_, t, start_motion_, truck.tank_motion()};
     const auto cargo_start = std::chrono::steady_clock::now();
     ExchangeRecord r;
     r.time = t;
@@ -55,7 +55,7 @@ void Coupler::before_vehicle_step(vehicle::Truck& truck) {
     cargo_seconds_ += in_cargo;
     r.motion = interval.end;
     if (config_.rigid_split) {
-        r.rigid = mean_rigid_cargo_wrench(rigid_, interval, config_.gravity_world);
+        r.rigid = cargo::mean_rigid_cargo_wrench(rigid_, interval, config_.gravity_world);
         r.applied = {r.cargo.force - r.rigid.force, r.cargo.torque - r.rigid.torque};
     } else {
         r.applied = r.cargo;
@@ -80,7 +80,7 @@ void Coupler::restore_state(const CouplerState& state) {
     start_motion_ = state.start_motion;
 }
 
-vehicle::BodyMass equivalent_rigid_body(const CargoProperties& cargo, const Vec3& reference_point) {
+vehicle::BodyMass equivalent_rigid_body(const cargo::CargoProperties& cargo, const Vec3& reference_point) {
     vehicle::BodyMass b;
     b.mass = cargo.mass;
     b.centre = reference_point + cargo.centre_of_gravity;

@@ -11,7 +11,7 @@
 // the truck (10 t on 8 t here); the split leaves only the sloshing part explicit.
 #pragma once
 
-#include "cargodyn/cosim/cargo_model.hpp"
+#include "cargodyn/cargo/cargo_model.hpp"
 #include "cargodyn/vehicle/truck.hpp"
 #include "cargodyn/vehicle/truck_parameters.hpp"
 
@@ -44,14 +44,14 @@ struct CouplerState {
     bool started = false;
     double interval_start = 0.0;       ///< [s]
     TankMotion start_motion;           ///< tank motion at interval_start
-    std::vector<std::uint8_t> cargo;   ///< CargoModel::save_state()
+    std::vector<std::uint8_t> cargo;   ///< cargo::CargoModel::save_state()
 };
 
 class Coupler {
 public:
     /// `rigid` is the equivalent rigid cargo the vehicle model carries; without the split, its
     /// wrench is what the vehicle holds over the first interval, before any exchange.
-    Coupler(CargoModel& cargo, const CouplerConfig& config, const CargoProperties& rigid);
+    Coupler(cargo::CargoModel& cargo, const CouplerConfig& config, const cargo::CargoProperties& rigid);
 
     /// Call before every vehicle step (vehicle::StepHook); exchanges at the interval ends.
     void before_vehicle_step(vehicle::Truck& truck);
@@ -67,9 +67,9 @@ public:
     std::size_t intervals() const { return records_.size(); }
 
 private:
-    CargoModel& cargo_;
+    cargo::CargoModel& cargo_;
     CouplerConfig config_;
-    CargoProperties rigid_;
+    cargo::CargoProperties rigid_;
     bool started_ = false;
     double interval_start_ = 0.0;
     TankMotion start_motion_;
@@ -80,6 +80,6 @@ private:
 
 /// The vehicle's equivalent rigid cargo body for cargo properties in the tank frame (tank axes
 /// parallel to the vehicle's), its centre placed relative to the tank reference point.
-vehicle::BodyMass equivalent_rigid_body(const CargoProperties& cargo, const Vec3& reference_point);
+vehicle::BodyMass equivalent_rigid_body(const cargo::CargoProperties& cargo, const Vec3& reference_point);
 
 }  // namespace cargodyn::cosim

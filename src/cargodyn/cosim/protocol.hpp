@@ -4,7 +4,7 @@
 #pragma once
 
 #include "cargodyn/core/error.hpp"
-#include "cargodyn/cosim/cargo_model.hpp"
+#include "cargodyn/cargo/cargo_model.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -105,13 +105,13 @@ struct Welcome {
     double exchange_interval = 0.0;  ///< H accepted by the server, equal to the hello's [s]
     double time_step = 0.0;          ///< the cargo's own time step, 0 when not stated [s]
     double time = 0.0;               ///< the cargo's current time [s]
-    CargoProperties properties;      ///< mass [kg], centre [m, tank], inertia [kg m^2, tank]
+    cargo::CargoProperties properties;      ///< mass [kg], centre [m, tank], inertia [kg m^2, tank]
 };
 
 /// One exchange interval to advance; sequence numbers start at 1 and are echoed.
 struct AdvanceRequest {
     std::uint64_t sequence = 0;
-    TankMotionInterval interval;
+    cargo::TankMotionInterval interval;
 };
 
 /// The cargo's answer to one AdvanceRequest.

@@ -154,7 +154,7 @@ void TcpCargoClient::Impl::handshake() {
             fmt::format("cosim: {} accepted exchange interval {} s, the client "
                         "asked for {} s",
                         server, welcome.exchange_interval, options.exchange_interval));
-    const CargoProperties& p = welcome.properties;
+    const cargo::CargoProperties& p = welcome.properties;
     if (!(std::isfinite(welcome.time) && std::isfinite(welcome.time_step) &&
           std::isfinite(p.mass) && p.centre_of_gravity.allFinite() && p.inertia.allFinite()))
         throw ProtocolFault(ErrorCode::invalid_values,
@@ -214,9 +214,9 @@ TcpCargoClient::~TcpCargoClient() {
     }
 }
 
-CargoProperties TcpCargoClient::properties() const { return impl_->welcome.properties; }
+cargo::CargoProperties TcpCargoClient::properties() const { return impl_->welcome.properties; }
 
-Wrench TcpCargoClient::advance(const TankMotionInterval& interval) {
+Wrench TcpCargoClient::advance(const cargo::TankMotionInterval& interval) {
     Impl& c = *impl_;
     return c.guarded([&] {
         const AdvanceRequest request{++c.sequence, interval};
@@ -269,6 +269,23 @@ void TcpCargoClient::restore_state(std::span<const std::uint8_t> state) {
 }
 
 double TcpCargoClient::time() const { return impl_->time; }
+
+cargo::CargoWrench TcpCargoClient::advance_to(double, const cargo::MotionFunction&) {
+    throw ProtocolError(fmt::format("cosim: the cargo at {} advances by exchange intervals only "
+                                 "(advance with a tank-motion interval)",
+                                 impl_->server));
+}
+
+std::unique_ptr<cargo::CargoModel> TcpCargoClient::clone() const {
+    throw ProtocolError(fmt::format("cosim: a session with {} cannot be copied; open another client",
+                                 impl_->server));
+}
+
+double TcpCargoClient::fixed_time_step() const { return impl_->welcome.time_step; }
+
+std::string TcpCargoClient::label() const {
+    return fmt::format("{} particles at {}", impl_->welcome.properties.particles, impl_->server);
+}
 
 const Welcome& TcpCargoClient::welcome() const { return impl_->welcome; }
 

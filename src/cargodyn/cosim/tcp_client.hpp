@@ -1,9 +1,9 @@
-// The cargo model seen through TCP: a CargoModel whose every call is one request and one reply
+// The cargo model seen through TCP: a cargo::CargoModel whose every call is one request and one reply
 // to `cargodyn serve` (docs/cosim-protocol.md). Any fault throws ProtocolError (a ProtocolFault
 // with its code); after a fault the client is closed and every further call throws.
 #pragma once
 
-#include "cargodyn/cosim/cargo_model.hpp"
+#include "cargodyn/cargo/cargo_model.hpp"
 #include "cargodyn/cosim/protocol.hpp"
 
 #include <cstdint>
@@ -24,7 +24,7 @@ struct ClientOptions {
     std::size_t max_state_size = default_max_state_size;  ///< largest state frame [bytes]
 };
 
-class TcpCargoClient final : public CargoModel {
+class TcpCargoClient final : public cargo::CargoModel {
   public:
     /// Connects and does the handshake: checks the server's version and that it accepted the
     /// exchange interval. Throws ProtocolFault (connection refused, timeout, wrong token, ...).
@@ -35,13 +35,25 @@ class TcpCargoClient final : public CargoModel {
     TcpCargoClient& operator=(const TcpCargoClient&) = delete;
 
     /// From the welcome.
-    CargoProperties properties() const override;
+    cargo::CargoProperties properties() const override;
     /// One advance request, one wrench reply.
-    Wrench advance(const TankMotionInterval& interval) override;
+    Wrench advance(const cargo::TankMotionInterval& interval) override;
+    /// Refused (ProtocolError): over TCP the cargo advances by exchange intervals only, whose ends
+    /// the server interpolates between (advance()).
+    cargo::CargoWrench advance_to(double t_end, const cargo::MotionFunction& motion) override;
     std::vector<std::uint8_t> save_state() const override;
     void restore_state(std::span<const std::uint8_t> state) override;
     /// Cargo time from the last reply (the welcome's at first) [s].
     double time() const override;
+    /// Refused (ProtocolError): a session cannot be copied; open another client.
+    std::unique_ptr<cargo::CargoModel> clone() const override;
+    /// The server's fixed cargo step from the welcome (0 when it steps adaptively).
+    double fixed_time_step() const override;
+    /// close().
+    void finish() override { close(); }
+    std::string kind() const override { return "remote"; }
+    /// "N particles at HOST:PORT".
+    std::string label() const override;
 
     /// The server's welcome: exchange interval, cargo time step, properties.
     const Welcome& welcome() const;

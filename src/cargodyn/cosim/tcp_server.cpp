@@ -130,8 +130,8 @@ struct CargoServer::Impl {
     void serve_session(asio::ip::tcp::socket socket, std::uint64_t number);
     void turn_away_while_busy(const std::string& peer);
     void stop_turning_away();
-    std::unique_ptr<CargoModel> handshake(FrameStream& stream);
-    void serve_requests(FrameStream& stream, CargoModel& model, std::uint64_t& intervals);
+    std::unique_ptr<cargo::CargoModel> handshake(FrameStream& stream);
+    void serve_requests(FrameStream& stream, cargo::CargoModel& model, std::uint64_t& intervals);
     void info(const std::string& line) const {
         if (!options.quiet) error(line);
     }
@@ -263,7 +263,7 @@ void CargoServer::Impl::serve_session(asio::ip::tcp::socket socket, std::uint64_
     std::uint64_t intervals = 0;
     info(fmt::format("cargo server on {}: session {}: {} connected", bound, number, peer));
     try {
-        const std::unique_ptr<CargoModel> model = handshake(session);
+        const std::unique_ptr<cargo::CargoModel> model = handshake(session);
         session.set_max_state_size(options.max_state_size);
         serve_requests(session, *model, intervals);
         session.close();
@@ -326,7 +326,7 @@ void CargoServer::Impl::stop_turning_away() {
     run_until(io, busy_accept_ended);
 }
 
-std::unique_ptr<CargoModel> CargoServer::Impl::handshake(FrameStream& s) {
+std::unique_ptr<cargo::CargoModel> CargoServer::Impl::handshake(FrameStream& s) {
     const Frame frame = s.read(seconds(options.handshake_timeout), seconds(options.frame_timeout));
     const std::string& peer = s.peer();
     if (frame.type == MessageType::error) {
@@ -377,7 +377,7 @@ std::unique_ptr<CargoModel> CargoServer::Impl::handshake(FrameStream& s) {
     }
 
     // a fresh model per session
-    std::unique_ptr<CargoModel> model = call_model("to start", [&] { return factory(); });
+    std::unique_ptr<cargo::CargoModel> model = call_model("to start", [&] { return factory(); });
     if (!model) throw ProtocolFault(ErrorCode::model_error, "cargo model factory returned none");
     Welcome welcome;
     welcome.exchange_interval = hello.exchange_interval;
@@ -389,7 +389,7 @@ std::unique_ptr<CargoModel> CargoServer::Impl::handshake(FrameStream& s) {
     return model;
 }
 
-void CargoServer::Impl::serve_requests(FrameStream& s, CargoModel& model,
+void CargoServer::Impl::serve_requests(FrameStream& s, cargo::CargoModel& model,
                                        std::uint64_t& intervals) {
     const std::string& peer = s.peer();
     const Seconds idle = seconds(options.idle_timeout);
@@ -403,7 +403,7 @@ void CargoServer::Impl::serve_requests(FrameStream& s, CargoModel& model,
             case MessageType::advance: {
                 const AdvanceRequest request = decode_advance(frame.payload, peer);
                 check_request(request, peer);
-                const TankMotionInterval& iv = request.interval;
+                const cargo::TankMotionInterval& iv = request.interval;
                 WrenchReply reply;
                 reply.sequence = request.sequence;
                 reply.wrench =

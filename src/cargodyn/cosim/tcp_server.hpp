@@ -1,9 +1,9 @@
-// The cargo side as a TCP server (`cargodyn serve`): serves a CargoModel over the cosim protocol
+// The cargo side as a TCP server (`cargodyn serve`): serves a cargo::CargoModel over the cosim protocol
 // (docs/cosim-protocol.md), one client at a time, a fresh model per session. Loopback by default;
 // any other address only with a shared token.
 #pragma once
 
-#include "cargodyn/cosim/cargo_model.hpp"
+#include "cargodyn/cargo/cargo_model.hpp"
 #include "cargodyn/cosim/protocol.hpp"
 
 #include <cstdint>
@@ -15,7 +15,7 @@
 namespace cargodyn::cosim {
 
 /// Makes the cargo model of one session; called once per accepted handshake.
-using CargoModelFactory = std::function<std::unique_ptr<CargoModel>()>;
+using CargoModelFactory = std::function<std::unique_ptr<cargo::CargoModel>()>;
 
 /// Settings of a CargoServer. Times in seconds.
 struct ServerOptions {

@@ -1,4 +1,4 @@
-// LiquidCargoModel: the liquid behind the co-simulation interface lands on each interval's end,
+// cargo::LiquidCargoModel: the liquid behind the co-simulation interface lands on each interval's end,
 // returns the wrench in world axes about the tank reference point, refuses an interval that does
 // not start at its time, continues from a saved state as it would have without the save, and
 // starts from its state alone, so a clone (a `cargodyn serve` session) gives its bits.
@@ -8,7 +8,7 @@
 // relative for the rotation (round-off) and for the restart
 // (the neighbour lists are rebuilt in another order, so sums differ by round-off); none for the
 // clone (the same state and the same lists give the same sums).
-#include "cargodyn/cosim/liquid_cargo_model.hpp"
+#include "cargodyn/cargo/liquid_cargo_model.hpp"
 
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/geometry/tank_builders.hpp"
@@ -34,8 +34,8 @@ std::unique_ptr<cargo::LiquidCargo> small_liquid() {
 }
 
 /// A tank at rest, turned by `yaw` [rad] about the world z axis.
-TankMotionInterval at_rest(double t0, double t1, double yaw = 0.0) {
-    TankMotionInterval i;
+cargo::TankMotionInterval at_rest(double t0, double t1, double yaw = 0.0) {
+    cargo::TankMotionInterval i;
     i.t_begin = t0;
     i.t_end = t1;
     i.begin.rotation_tank_to_world = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
@@ -45,7 +45,7 @@ TankMotionInterval at_rest(double t0, double t1, double yaw = 0.0) {
 
 TEST(LiquidCargoModel, LandsOnTheIntervalEndAndCarriesTheWeight) {
     constexpr double tolerance = 0.02;
-    LiquidCargoModel model(small_liquid());
+    cargo::LiquidCargoModel model(small_liquid());
     const double weight = model.properties().mass * standard_gravity;
     constexpr int intervals = 20;
     Vec3 mean = Vec3::Zero();
@@ -59,9 +59,9 @@ TEST(LiquidCargoModel, LandsOnTheIntervalEndAndCarriesTheWeight) {
 TEST(LiquidCargoModel, WrenchIsInWorldAxes) {
     // a tank turned 90 degrees about z: a lateral tank-frame force shows up along world x
     constexpr double yaw = 0.5 * std::numbers::pi;
-    LiquidCargoModel turned(small_liquid());
+    cargo::LiquidCargoModel turned(small_liquid());
     auto tank_frame = small_liquid();
-    TankMotionInterval i = at_rest(0.0, 0.01, yaw);
+    cargo::TankMotionInterval i = at_rest(0.0, 0.01, yaw);
     i.begin.acceleration = i.end.acceleration = Vec3(0.0, 2.0, 0.0);  // world y = tank x
     const Wrench world = turned.advance(i);
     const auto push = [](double) {
@@ -76,13 +76,13 @@ TEST(LiquidCargoModel, WrenchIsInWorldAxes) {
 }
 
 TEST(LiquidCargoModel, RefusesAnIntervalThatDoesNotStartAtItsTime) {
-    LiquidCargoModel model(small_liquid());
+    cargo::LiquidCargoModel model(small_liquid());
     EXPECT_THROW(model.advance(at_rest(0.5, 0.6)), SimulationError);
 }
 
 TEST(LiquidCargoModel, ContinuesFromASavedStateAsWithoutTheSave) {
     constexpr double tolerance = 1e-9;
-    LiquidCargoModel model(small_liquid());
+    cargo::LiquidCargoModel model(small_liquid());
     model.advance(at_rest(0.0, 0.005));
     const auto saved = model.save_state();
     const Wrench straight = model.advance(at_rest(0.005, 0.006));
@@ -102,11 +102,11 @@ TEST(LiquidCargoModel, StartsFromItsStateAloneSoItsCloneGivesTheSameBits) {
         return m;
     });
     settled->set_time(0.0);
-    LiquidCargoModel model(std::move(settled));
+    cargo::LiquidCargoModel model(std::move(settled));
     const auto copy = model.clone();
     const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
     for (int k = 0; k < 10; ++k) {
-        TankMotionInterval i = at_rest(k * 1e-3, (k + 1) * 1e-3);
+        cargo::TankMotionInterval i = at_rest(k * 1e-3, (k + 1) * 1e-3);
         i.begin.acceleration = i.end.acceleration = Vec3(-3.0, 0.0, 0.0);  // braking: a surge
         const Wrench a = model.advance(i), b = copy->advance(i);
         for (int c = 0; c < 3; ++c) {

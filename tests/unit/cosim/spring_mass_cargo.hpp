@@ -4,7 +4,7 @@
 #pragma once
 
 #include "cargodyn/core/error.hpp"
-#include "cargodyn/cosim/cargo_model.hpp"
+#include "cargodyn/cargo/cargo_model.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -29,12 +29,12 @@ struct SpringMassParameters {
     double fail_at = INFINITY;
 };
 
-class SpringMassCargo final : public CargoModel {
+class SpringMassCargo final : public cargo::CargoModel {
   public:
     explicit SpringMassCargo(SpringMassParameters p = {}) : p_(p), time_(p.start_time) {}
 
-    CargoProperties properties() const override {
-        CargoProperties c;
+    cargo::CargoProperties properties() const override {
+        cargo::CargoProperties c;
         c.mass = p_.mass;
         c.centre_of_gravity = p_.anchor + u_;
         c.inertia = Mat3::Zero();
@@ -42,18 +42,26 @@ class SpringMassCargo final : public CargoModel {
         return c;
     }
 
-    Wrench advance(const TankMotionInterval& iv) override {
+    /// Accepts any interval start (the clock jumps to it), for the protocol tests.
+    Wrench advance(const cargo::TankMotionInterval& iv) override {
         if (p_.advance_delay > 0.0)
             std::this_thread::sleep_for(std::chrono::duration<double>(p_.advance_delay));
         if (iv.t_begin >= p_.fail_at)
             throw SimulationError("spring-mass cargo: runaway displacement at t = " +
                                   std::to_string(iv.t_begin) + " s (test failure hook)");
-        const double length = iv.t_end - iv.t_begin;
+        time_ = iv.t_begin;
+        return advance_to(iv.t_end, [&](double t) { return cargo::interpolate(iv, t); }).world;
+    }
+
+    /// Explicit Euler steps of at most time_step, the motion sampled at each step's middle.
+    cargo::CargoWrench advance_to(double t_end, const cargo::MotionFunction& motion) override {
+        const double t_begin = time_;
+        const double length = t_end - t_begin;
         const int steps = std::max(1, static_cast<int>(std::ceil(length / p_.time_step - 1e-9)));
         const double h = length / steps;
-        Wrench sum;
+        cargo::CargoWrench sum;
         for (int i = 0; i < steps; ++i) {
-            const TankMotion m = interpolate(iv, iv.t_begin + (i + 0.5) * h);
+            const TankMotion m = motion(t_begin + (i + 0.5) * h);
             const FrameLoads f = make_frame_loads(m, p_.gravity_world);
             const Vec3 r = p_.anchor + u_;
             const Vec3 spring = -p_.stiffness * u_ - p_.damping * w_;  // on the mass [N, tank]
@@ -65,12 +73,19 @@ class SpringMassCargo final : public CargoModel {
             u_ += h * w_;
             // the tank feels the opposite of the spring force, at the anchor
             const Vec3 force_tank = -spring;
-            sum.force += h * (m.rotation_tank_to_world * force_tank);
-            sum.torque += h * (m.rotation_tank_to_world * p_.anchor.cross(force_tank));
+            sum.tank.force += h * force_tank;
+            sum.tank.torque += h * p_.anchor.cross(force_tank);
+            sum.world.force += h * (m.rotation_tank_to_world * force_tank);
+            sum.world.torque += h * (m.rotation_tank_to_world * p_.anchor.cross(force_tank));
         }
-        time_ = iv.t_end;
-        return {sum.force / length, sum.torque / length};
+        time_ = t_end;
+        for (Wrench* w : {&sum.tank, &sum.world}) *w = {w->force / length, w->torque / length};
+        return sum;
     }
+
+    std::unique_ptr<cargo::CargoModel> clone() const override { return std::make_unique<SpringMassCargo>(*this); }
+    std::string kind() const override { return "spring-mass"; }
+    std::string label() const override { return "one spring-mass"; }
 
     std::vector<std::uint8_t> save_state() const override {
         const double values[7] = {time_, u_.x(), u_.y(), u_.z(), w_.x(), w_.y(), w_.z()};
@@ -125,8 +140,8 @@ inline TankMotion braking_motion(double t) {
 }
 
 /// Interval k of length h [s] of braking_motion.
-inline TankMotionInterval braking_interval(int k, double h) {
-    TankMotionInterval iv;
+inline cargo::TankMotionInterval braking_interval(int k, double h) {
+    cargo::TankMotionInterval iv;
     iv.t_begin = k * h;
     iv.t_end = (k + 1) * h;
     iv.begin = braking_motion(iv.t_begin);

@@ -76,7 +76,7 @@ TEST(TcpCargoClient, GivesTheInProcessResultBitForBit) {
     SpringMassCargo direct;
     TcpCargoClient remote(client_options(server.port()));
 
-    const CargoProperties pd = direct.properties(), pr = remote.properties();
+    const cargo::CargoProperties pd = direct.properties(), pr = remote.properties();
     EXPECT_EQ(bits(pd.mass), bits(pr.mass));
     EXPECT_EQ(pd.particles, pr.particles);
     EXPECT_EQ(bits(remote.time()), bits(direct.time()));
@@ -91,7 +91,7 @@ TEST(TcpCargoClient, GivesTheInProcessResultBitForBit) {
             saved_remote = remote.save_state();
             ASSERT_EQ(saved_direct, saved_remote);
         }
-        const TankMotionInterval iv = braking_interval(k, h);
+        const cargo::TankMotionInterval iv = braking_interval(k, h);
         const Wrench wd = direct.advance(iv), wr = remote.advance(iv);
         ASSERT_TRUE(same_bits(wd, wr))
             << "interval " << k << ": in process " << wd.force.transpose() << ", over TCP "
@@ -107,7 +107,7 @@ TEST(TcpCargoClient, GivesTheInProcessResultBitForBit) {
     direct.restore_state(saved_direct);
     EXPECT_EQ(bits(remote.time()), bits(0.2));
     for (int k = 200; k < 300; ++k) {
-        const TankMotionInterval iv = braking_interval(k, h);
+        const cargo::TankMotionInterval iv = braking_interval(k, h);
         const Wrench wd = direct.advance(iv), wr = remote.advance(iv);
         ASSERT_TRUE(same_bits(wd, wr)) << "after restore, interval " << k;
         ASSERT_TRUE(same_bits(wr, after_save[k - 200])) << "restart differs at interval " << k;
@@ -303,7 +303,7 @@ TEST(TcpCargoClient, NonFiniteMotionIsRefusedByTheServer) {
     Watchdog watchdog;
     ServerThread server(quiet_server(), spring_mass());
     TcpCargoClient client(client_options(server.port()));
-    TankMotionInterval iv = braking_interval(0, h);
+    cargo::TankMotionInterval iv = braking_interval(0, h);
     iv.end.velocity.y() = std::nan("");
     const std::string message =
         expect_fault(ErrorCode::invalid_values, [&] { client.advance(iv); });

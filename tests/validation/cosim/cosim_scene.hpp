@@ -5,7 +5,7 @@
 
 #include "cargodyn/cargo/lattice_fill.hpp"
 #include "cargodyn/cosim/coupler.hpp"
-#include "cargodyn/cosim/particle_cargo_model.hpp"
+#include "cargodyn/cargo/granular_cargo_model.hpp"
 #include "cargodyn/scenario/vehicle_tables.hpp"
 #include "cargodyn/vehicle/manoeuvre.hpp"
 #include "cargodyn/vehicle/truck_mjcf.hpp"
@@ -108,7 +108,7 @@ inline cargo::ParticleCargo make_granular_cargo(const GranularCargoSpec& s) {
 /// The truck parameters for a coupled run with cargo `properties`: the tank carries the cargo's
 /// rigid twin (same mass, centre and inertia).
 inline vehicle::TruckParameters coupled_truck(vehicle::TruckParameters truck,
-                                              const cosim::CargoProperties& properties) {
+                                              const cargo::CargoProperties& properties) {
     truck.tank.cargo = cosim::equivalent_rigid_body(properties, truck.tank.reference_point);
     return truck;
 }
@@ -120,7 +120,7 @@ inline vehicle::TruckParameters coupled_truck(vehicle::TruckParameters truck,
 /// (Scaling the mass in the parameters instead would also move the spring references and the
 /// static tyre loads to those of an empty truck.)
 inline std::unique_ptr<vehicle::Truck> make_coupled_truck(const vehicle::TruckParameters& truck,
-                                                          const cosim::CargoProperties& properties,
+                                                          const cargo::CargoProperties& properties,
                                                           bool rigid_split) {
     const vehicle::TruckParameters loaded = coupled_truck(truck, properties);
     if (rigid_split) return std::make_unique<vehicle::Truck>(loaded);
@@ -151,10 +151,10 @@ struct CoupledRun {
 };
 
 /// A manoeuvre of the truck coupled to `cargo` through the Coupler.
-inline CoupledRun run_coupled(const vehicle::TruckParameters& truck, cosim::CargoModel& cargo,
+inline CoupledRun run_coupled(const vehicle::TruckParameters& truck, cargo::CargoModel& cargo,
                               const cosim::CouplerConfig& config,
                               const vehicle::ManoeuvreConfig& manoeuvre) {
-    const cosim::CargoProperties properties = cargo.properties();
+    const cargo::CargoProperties properties = cargo.properties();
     cosim::Coupler coupler(cargo, config, properties);
     auto model = make_coupled_truck(truck, properties, config.rigid_split);
     CoupledRun run;

@@ -70,8 +70,8 @@ TEST(CoupledCheckpoint, RestartGivesTheUninterruptedRunBitForBit) {
     const vehicle::ReferencePath path = vehicle::ReferencePath::straight(1e9);
     const cosim::CouplerConfig config;
 
-    cosim::ParticleCargoModel cargo(std::make_unique<cargo::ParticleCargo>(settled));
-    const cosim::CargoProperties properties = cargo.properties();
+    cargo::GranularCargoModel cargo(std::make_unique<cargo::ParticleCargo>(settled));
+    const cargo::CargoProperties properties = cargo.properties();
     const vehicle::TruckParameters parameters = test::coupled_truck(test::truck_18t(), properties);
 
     // the uninterrupted run, with a checkpoint on the way
@@ -88,7 +88,7 @@ TEST(CoupledCheckpoint, RestartGivesTheUninterruptedRunBitForBit) {
     const vehicle::TruckState truck_end = truck.save_state();
 
     // the restart: new objects, the cargo model built from the unmoved settled state
-    cosim::ParticleCargoModel cargo_restarted(std::make_unique<cargo::ParticleCargo>(settled));
+    cargo::GranularCargoModel cargo_restarted(std::make_unique<cargo::ParticleCargo>(settled));
     vehicle::Truck truck_restarted(parameters);
     cosim::Coupler coupler_restarted(cargo_restarted, config, properties);
     truck_restarted.restore_state(truck_saved);

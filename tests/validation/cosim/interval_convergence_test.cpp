@@ -74,7 +74,7 @@ std::vector<test::CoupledRun> runs_at_three_intervals(const cargo::ParticleCargo
     truck.timestep = 2.5e-4;
     std::vector<test::CoupledRun> runs;
     for (double h : {1e-3, 5e-4, 2.5e-4}) {
-        cosim::ParticleCargoModel cargo(std::make_unique<cargo::ParticleCargo>(settled));
+        cargo::GranularCargoModel cargo(std::make_unique<cargo::ParticleCargo>(settled));
         cosim::CouplerConfig config;
         config.exchange_interval = h;
         config.rigid_split = rigid_split;

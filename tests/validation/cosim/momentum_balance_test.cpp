@@ -49,7 +49,7 @@ Momenta momenta_of(const particles::ParticleSet& set, const TankMotion& tank, co
 
 /// The tank motion at the end of an interval as the cargo was driven: the pose the interval
 /// lands on, velocities integrated from the linearly interpolated accelerations.
-TankMotion driven_end(const cosim::TankMotionInterval& iv) {
+TankMotion driven_end(const cargo::TankMotionInterval& iv) {
     const double h = iv.t_end - iv.t_begin;
     TankMotion m = iv.end;
     m.velocity = iv.begin.velocity + 0.5 * h * (iv.begin.acceleration + iv.end.acceleration);
@@ -66,12 +66,12 @@ struct IntervalBalance {
 };
 
 /// The particle cargo with its momenta recorded around every advance.
-class BalanceRecorder final : public cosim::CargoModel {
+class BalanceRecorder final : public cargo::CargoModel {
   public:
-    explicit BalanceRecorder(cosim::ParticleCargoModel& inner) : inner_(inner) {}
+    explicit BalanceRecorder(cargo::GranularCargoModel& inner) : inner_(inner) {}
 
-    cosim::CargoProperties properties() const override { return inner_.properties(); }
-    Wrench advance(const cosim::TankMotionInterval& iv) override {
+    cargo::CargoProperties properties() const override { return inner_.properties(); }
+    Wrench advance(const cargo::TankMotionInterval& iv) override {
         const cargo::ParticleCargo& c = inner_.cargo();
         const Vec3 g = c.gravity_world();
         const Wrench w0 = rotate(iv.begin.rotation_tank_to_world, c.wrench());
@@ -101,11 +101,18 @@ class BalanceRecorder final : public cosim::CargoModel {
     std::vector<std::uint8_t> save_state() const override { return inner_.save_state(); }
     void restore_state(std::span<const std::uint8_t> s) override { inner_.restore_state(s); }
     double time() const override { return inner_.time(); }
+    /// Only the coupler's interval calls are recorded; this test makes none other.
+    cargo::CargoWrench advance_to(double t_end, const cargo::MotionFunction& motion) override {
+        return inner_.advance_to(t_end, motion);
+    }
+    std::unique_ptr<cargo::CargoModel> clone() const override { return inner_.clone(); }
+    std::string kind() const override { return inner_.kind(); }
+    std::string label() const override { return inner_.label(); }
 
     std::vector<IntervalBalance> balances;
 
   private:
-    cosim::ParticleCargoModel& inner_;
+    cargo::GranularCargoModel& inner_;
 };
 
 void expect_balance(double rolling_friction) {
@@ -115,8 +122,8 @@ void expect_balance(double rolling_friction) {
 
     test::GranularCargoSpec scene;
     scene.rolling_friction = rolling_friction;
-    cosim::ParticleCargoModel cargo(std::make_unique<cargo::ParticleCargo>(test::make_granular_cargo(scene)));
-    const cosim::CargoProperties properties = cargo.properties();
+    cargo::GranularCargoModel cargo(std::make_unique<cargo::ParticleCargo>(test::make_granular_cargo(scene)));
+    const cargo::CargoProperties properties = cargo.properties();
     const double weight = properties.mass * standard_gravity;
     BalanceRecorder recorder(cargo);
     const test::CoupledRun run =

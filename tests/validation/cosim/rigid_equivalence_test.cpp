@@ -62,9 +62,9 @@ TEST_P(RigidEquivalence, BrakingMatchesTheTruckWithTheRigidTwin) {
     // side of the truck (added-mass limit, docs/cosim.md): 2 t there, the paper's 10 t with split
     test::SphereCargoSpec sphere;
     sphere.mass = rigid_split ? 10000.0 : 2000.0;
-    cosim::ParticleCargoModel cargo(
+    cargo::GranularCargoModel cargo(
         std::make_unique<cargo::ParticleCargo>(test::make_sphere_cargo(sphere)));
-    const cosim::CargoProperties properties = cargo.properties();
+    const cargo::CargoProperties properties = cargo.properties();
     ASSERT_EQ(properties.particles, 1u);
 
     cosim::CouplerConfig config;

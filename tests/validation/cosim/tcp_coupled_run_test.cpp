@@ -1,7 +1,7 @@
 // A coupled run through TCP gives the in-process run bit for bit: the truck brakes at load case 3
 // with a small granular cargo served by a CargoServer on an ephemeral loopback port (its factory
-// builds the ParticleCargoModel from the same settled state) and reached through TcpCargoClient.
-// Reference: the same run with the ParticleCargoModel in process.
+// builds the cargo::GranularCargoModel from the same settled state) and reached through TcpCargoClient.
+// Reference: the same run with the cargo::GranularCargoModel in process.
 // Tolerance: none. The protocol carries doubles as their IEEE bits (docs/cosim-protocol.md) and
 // both cargo models take the same steps on one thread each, so every exchanged wrench and every
 // truck sample must have identical bits.
@@ -36,7 +36,7 @@ TEST(CoupledRun, OverTcpEqualsInProcessBitForBit) {
     const cargo::ParticleCargo settled = test::make_granular_cargo({});
     const auto make_model = [&settled] {
         omp_set_num_threads(1);  // per thread: the server calls this on its own thread
-        return std::make_unique<cosim::ParticleCargoModel>(
+        return std::make_unique<cargo::GranularCargoModel>(
             std::make_unique<cargo::ParticleCargo>(settled));
     };
     const vehicle::TruckParameters truck = test::truck_18t();
@@ -49,7 +49,7 @@ TEST(CoupledRun, OverTcpEqualsInProcessBitForBit) {
     cosim::ServerOptions server_options;
     server_options.quiet = true;
     cosim::testing::ServerThread server(
-        server_options, [&] { return std::unique_ptr<cosim::CargoModel>(make_model()); });
+        server_options, [&] { return std::unique_ptr<cargo::CargoModel>(make_model()); });
     cosim::ClientOptions client_options;
     client_options.port = server.port();
     client_options.exchange_interval = config.exchange_interval;
