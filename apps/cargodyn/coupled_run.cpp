@@ -123,12 +123,15 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
     cosim::Coupler coupler(*cargo, config, properties);
     FrameClock frames(dir, s.output.frames_per_second);
     Progress progress("coupled run, " + cargo->label(), vehicle.manoeuvre.time_limit, quiet);
-    const auto hook = [&](vehicle::Truck& truck) {
-        coupler.before_vehicle_step(truck);
+    vehicle::Truck truck(vehicle.truck);
+    vehicle::Manoeuvre manoeuvre(truck, vehicle.manoeuvre, vehicle.driver);
+    // the manoeuvre as a loop over exchange intervals; frames and progress observe it
+    frames.maybe_write(*cargo);
+    while (coupler.advance_interval(truck, manoeuvre)) {
         frames.maybe_write(*cargo);
         progress.update(truck.time());
-    };
-    const auto result = vehicle::run_manoeuvre(vehicle.truck, vehicle.manoeuvre, vehicle.driver, hook);
+    }
+    const auto result = manoeuvre.finish(truck);
     progress.finish();
     cargo->finish();
     write_exchanges(coupler.records(), dir.path("cargo_wrench.csv"), vehicle.csv_precision);

@@ -21,31 +21,47 @@ Coupler::Coupler(cargo::CargoModel& cargo, const CouplerConfig& config, const ca
         throw SimulationError("co-simulation: the exchange interval must be positive");
 }
 
-void Coupler::before_vehicle_step(vehicle::Truck& truck) {
-    const auto start = std::chrono::steady_clock::now();
-    const double t = truck.time();
-    if (!started_) {
-        const double ratio = config_.exchange_interval / truck.timestep();
-        if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 0.5)
-            throw SimulationError(fmt::format(
-                "co-simulation: the exchange interval {} s is not a whole multiple of the "
-                "vehicle step {} s",
-                config_.exchange_interval, truck.timestep()));
-        started_ = true;
-        interval_start_ = t;
-        start_motion_ = truck.tank_motion();
-        // first interval: with the split, particles and rigid twin weigh the same at rest;
-        // without it, the vehicle holds the rigid cargo's wrench (its weight) until the first
-        // exchange, so that the loaded truck does not start from an unloaded tank
-        truck.set_cargo_wrench(config_.rigid_split
-                                   ? Wrench{}
-                                   : cargo::rigid_cargo_wrench(rigid_, start_motion_, config_.gravity_world));
-        coupling_seconds_ += seconds_since(start);
-        return;
-    }
-    // exchange when the vehicle has reached the end of the interval
-    if (t < interval_start_ + config_.exchange_interval - 0.5 * truck.timestep()) return;
+void Coupler::begin(vehicle::Truck& truck) {
+    const auto clock_start = std::chrono::steady_clock::now();
+    const double ratio = config_.exchange_interval / truck.timestep();
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 0.5)
+        throw SimulationError(fmt::format(
+            "co-simulation: the exchange interval {} s is not a whole multiple of the vehicle step {} s",
+            config_.exchange_interval, truck.timestep()));
+    started_ = true;
+    interval_start_ = truck.time();
+    start_motion_ = truck.tank_motion();
+    // first interval: with the split, particles and rigid twin weigh the same at rest; without
+    // it, the vehicle holds the rigid cargo's wrench (its weight) until the first exchange, so
+    // that the loaded truck does not start from an unloaded tank
+    truck.set_cargo_wrench(config_.rigid_split ? Wrench{}
+                                               : cargo::rigid_cargo_wrench(rigid_, start_motion_, config_.gravity_world));
+    coupling_seconds_ += seconds_since(clock_start);
+}
 
+std::optional<ExchangeRecord> Coupler::advance_interval(vehicle::Truck& truck, vehicle::Manoeuvre& manoeuvre) {
+    if (!started_) begin(truck);
+    // the vehicle first, over the interval, with the wrench of the last exchange held
+    const double end = interval_start_ + config_.exchange_interval - 0.5 * truck.timestep();
+    while (truck.time() < end) {
+        if (manoeuvre.finished()) return std::nullopt;
+        manoeuvre.before_step(truck);
+        truck.step();
+        manoeuvre.after_step(truck);
+    }
+    if (manoeuvre.finished()) return std::nullopt;
+    return exchange(truck);
+}
+
+const ExchangeRecord& Coupler::exchange(vehicle::Truck& truck) {
+    if (!started_) begin(truck);
+    const auto clock_start = std::chrono::steady_clock::now();
+    const double t = truck.time();
+    if (std::abs(t - (interval_start_ + config_.exchange_interval)) > 0.5 * truck.timestep())
+        throw SimulationError(fmt::format(
+            "co-simulation: an exchange at t = {} s, but the interval from {} s ends at {} s", t,
+            interval_start_, interval_start_ + config_.exchange_interval));
+    // then the cargo, over the same interval, its tank motion interpolated between the ends
     cargo::TankMotionInterval interval{interval_start_, t, start_motion_, truck.tank_motion()};
     const auto cargo_start = std::chrono::steady_clock::now();
     ExchangeRecord r;
@@ -66,7 +82,8 @@ void Coupler::before_vehicle_step(vehicle::Truck& truck) {
     records_.push_back(r);
     interval_start_ = t;
     start_motion_ = interval.end;
-    coupling_seconds_ += seconds_since(start) - in_cargo;
+    coupling_seconds_ += seconds_since(clock_start) - in_cargo;
+    return records_.back();
 }
 
 CouplerState Coupler::save_state() const {

@@ -12,10 +12,12 @@
 #pragma once
 
 #include "cargodyn/cargo/cargo_model.hpp"
+#include "cargodyn/vehicle/manoeuvre.hpp"
 #include "cargodyn/vehicle/truck.hpp"
 #include "cargodyn/vehicle/truck_parameters.hpp"
 
 #include <chrono>
+#include <optional>
 #include <vector>
 
 namespace cargodyn::cosim {
@@ -53,8 +55,17 @@ public:
     /// wrench is what the vehicle holds over the first interval, before any exchange.
     Coupler(cargo::CargoModel& cargo, const CouplerConfig& config, const cargo::CargoProperties& rigid);
 
-    /// Call before every vehicle step (vehicle::StepHook); exchanges at the interval ends.
-    void before_vehicle_step(vehicle::Truck& truck);
+    /// One exchange interval of the co-simulation: the truck's steps up to the interval's end,
+    /// `manoeuvre` controlling each (driver before, monitors after), with the wrench of the
+    /// previous exchange held; then the cargo follows over the same interval and the exchange
+    /// sets the wrench the truck holds over the next one. Returns the exchange, or nothing when
+    /// the manoeuvre finished before it (a wrench from after the last step would act on nothing).
+    /// The interval's end is a time, not a step count, so a run restored between two steps
+    /// continues the interval it was in. A manoeuvre is a loop of these until it is finished.
+    std::optional<ExchangeRecord> advance_interval(vehicle::Truck& truck, vehicle::Manoeuvre& manoeuvre);
+    /// The exchange alone, for a master that steps the truck itself: the truck must stand at the
+    /// end of the current interval. The first call (and advance_interval's) starts the clock.
+    const ExchangeRecord& exchange(vehicle::Truck& truck);
 
     /// Saved between vehicle steps; restore_state() also restores the cargo model. The records
     /// are output, not state: restoring leaves them as they are.
@@ -67,6 +78,9 @@ public:
     std::size_t intervals() const { return records_.size(); }
 
 private:
+    /// The first interval starts at the truck's time; checks that H is a whole number of steps.
+    void begin(vehicle::Truck& truck);
+
     cargo::CargoModel& cargo_;
     CouplerConfig config_;
     cargo::CargoProperties rigid_;

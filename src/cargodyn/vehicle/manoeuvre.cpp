@@ -29,9 +29,19 @@ const char* manoeuvre_keyword(ManoeuvreKind kind) {
 }
 
 ManoeuvreResult run_manoeuvre(const TruckParameters& parameters, const ManoeuvreConfig& m,
-                              const DriverParameters& driver, const StepHook& hook) {
+                              const DriverParameters& driver) {
     Truck truck(parameters);
-    return run_manoeuvre(truck, m, driver, hook);
+    return run_manoeuvre(truck, m, driver);
+}
+
+ManoeuvreResult run_manoeuvre(Truck& truck, const ManoeuvreConfig& m, const DriverParameters& driver) {
+    Manoeuvre manoeuvre(truck, m, driver);
+    while (!manoeuvre.finished()) {
+        manoeuvre.before_step(truck);
+        truck.step();
+        manoeuvre.after_step(truck);
+    }
+    return manoeuvre.finish(truck);
 }
 
 namespace {
@@ -69,114 +79,131 @@ Sample make_sample(const Truck& truck, const ReferencePath& path) {
 
 }  // namespace
 
-ManoeuvreResult run_manoeuvre(Truck& truck, const ManoeuvreConfig& m,
-                              const DriverParameters& driver_parameters, const StepHook& hook) {
-    const TruckParameters& p = truck.parameters();
-    TruckControls controls;
-    controls.road_friction = m.road_friction;
-    truck.set_controls(controls);
-    truck.set_speed(m.entry_speed);
+namespace {
 
+ReferencePath make_path(const Truck& truck, const ManoeuvreConfig& m) {
     const double x0 = truck.front_axle_position().x();
-    const ReferencePath path = m.kind == ManoeuvreKind::double_lane_change
-                                   ? ReferencePath::iso3888_1(p.outline.width, x0 + m.run_up,
-                                                              m.lane_offset)
-                                   : ReferencePath::straight(1e9);
-    PidDriver driver(driver_parameters, path, m.entry_speed);
-    GateMonitor gates(path);
+    return m.kind == ManoeuvreKind::double_lane_change
+               ? ReferencePath::iso3888_1(truck.parameters().outline.width, x0 + m.run_up, m.lane_offset)
+               : ReferencePath::straight(1e9);
+}
 
-    ManoeuvreResult result;
-    ManoeuvreSummary& summary = result.summary;
-    summary.kind = manoeuvre_keyword(m.kind);
-    summary.entry_speed = m.entry_speed;
+/// The truck's speed along its heading [m/s].
+double forward_speed(const Truck& truck) {
+    const Vec3 angles = truck.cardan_angles();
+    const Vec3 v = truck.velocity();
+    return v.x() * std::cos(angles.z()) + v.y() * std::sin(angles.z());
+}
 
+}  // namespace
+
+Manoeuvre::Manoeuvre(Truck& truck, const ManoeuvreConfig& m, const DriverParameters& driver)
+    : config_(m),
+      driver_parameters_(driver),
+      path_([&] {
+          controls_.road_friction = m.road_friction;
+          truck.set_controls(controls_);
+          truck.set_speed(m.entry_speed);
+          return std::make_shared<const ReferencePath>(make_path(truck, m));
+      }()),
+      driver_(driver, *path_, m.entry_speed),
+      gates_(*path_),
+      time_limit_(m.time_limit - 0.5 * truck.timestep()),
+      sample_every_(std::max(1L, std::lround(1.0 / (m.sample_rate * truck.timestep())))),
+      time_(truck.time()) {
+    result_.summary.kind = manoeuvre_keyword(m.kind);
+    result_.summary.entry_speed = m.entry_speed;
+    result_.samples.push_back(make_sample(truck, *path_));
+}
+
+bool Manoeuvre::finished() const { return done_ || time_ >= time_limit_; }
+
+void Manoeuvre::before_step(Truck& truck) {
+    const ManoeuvreConfig& m = config_;
+    const double t = truck.time();
     const double dt = truck.timestep();
-    const long sample_every = std::max(1L, std::lround(1.0 / (m.sample_rate * dt)));
+    // driver inputs from the start of the last step (0.5 ms old): no extra kinematics pass
+    const Vec3 fa = truck.front_axle_position_at_step_start();
+    const double speed = forward_speed(truck);
     const bool braking = m.kind == ManoeuvreKind::braking;
-    double brake_start_speed = 0.0, brake_start_x = 0.0;
-    bool brake_started = false, complete = false;
-    result.samples.push_back(make_sample(truck, path));
 
-    for (long step = 1; truck.time() < m.time_limit - 0.5 * dt; ++step) {
-        const double t = truck.time();
-        // driver inputs from the start of the last step (0.5 ms old): no extra kinematics pass
-        const Vec3 fa = truck.front_axle_position_at_step_start();
-        const Vec3 angles = truck.cardan_angles();
-        const Vec3 v = truck.velocity();
-        const double speed = v.x() * std::cos(angles.z()) + v.y() * std::sin(angles.z());
-
-        // brake onset: remember where and how fast
-        if (braking && t >= m.brake_start_time && !brake_started) {
-            brake_started = true;
-            brake_start_speed = speed;
-            brake_start_x = truck.centre_of_gravity().x();
-        }
-
-        // driver and controls
-        driver.set_speed_hold(driver_parameters.speed_hold && !brake_started);
-        driver.advance(dt, fa, angles.z(), speed);
-        controls.steering_angle = driver.steering_angle();
-        controls.drive_torque = {0.0, 0.0, driver.drive_torque(), driver.drive_torque()};
-        for (int i = 0; i < wheel_count; ++i)
-            controls.brake_torque[i] =
-                braking ? ramped_brake_torque(m.brake_torque[i < 2 ? 0 : 1], t, m.brake_start_time,
-                                              p.brakes.ramp_time)
-                        : 0.0;
-        truck.set_controls(controls);
-        if (hook) hook(truck);
-
-        truck.step();
-
-        // monitors: every step, so peaks and lock times do not depend on the sample rate
-        for (int i = 0; i < wheel_count; ++i) {
-            const WheelState& w = truck.wheel(i);
-            if (w.is_locked && std::abs(w.longitudinal_velocity) > 0.5 && !summary.first_lock_time[i])
-                summary.first_lock_time[i] = truck.time();
-        }
-        for (int axle = 0; axle < 2; ++axle) {
-            const double left = truck.wheel(2 * axle).normal_force;
-            const double right = truck.wheel(2 * axle + 1).normal_force;
-            if (left + right > 0.0)
-                summary.peak_load_transfer_ratio[axle] = std::max(
-                    summary.peak_load_transfer_ratio[axle], std::abs(right - left) / (left + right));
-        }
-        const Vec3 now = truck.cardan_angles();
-        summary.peak_roll_angle = std::max(summary.peak_roll_angle, std::abs(now.x()));
-        summary.peak_pitch_angle = std::max(summary.peak_pitch_angle, std::abs(now.y()));
-        const Vec3 fa_now = truck.front_axle_position_at_step_start();
-        gates.check(outline_corners(p, fa_now, now.z()), truck.time());
-
-        if (step % sample_every == 0) {
-            result.samples.push_back(make_sample(truck, path));
-            const Sample& s = result.samples.back();
-            summary.peak_lateral_deviation =
-                std::max(summary.peak_lateral_deviation, std::abs(s.path_deviation));
-            summary.peak_lateral_acceleration =
-                std::max(summary.peak_lateral_acceleration, std::abs(s.lateral_acceleration));
-        }
-
-        // end conditions
-        const Vec3 v_now = truck.velocity();
-        const double speed_now = std::hypot(v_now.x(), v_now.y());
-        if (brake_started && speed_now < m.standstill_speed) {
-            summary.stopped = true;
-            summary.stopping_time = truck.time() - m.brake_start_time;
-            summary.stopping_distance = truck.centre_of_gravity().x() - brake_start_x;
-            summary.mean_deceleration = brake_start_speed / summary.stopping_time;
-            break;
-        }
-        if (m.kind == ManoeuvreKind::double_lane_change &&
-            outline_corners(p, fa_now, now.z())[2].x() > path.end()) {
-            complete = true;
-            break;
-        }
+    // brake onset: remember where and how fast
+    if (braking && t >= m.brake_start_time && !brake_started_) {
+        brake_started_ = true;
+        brake_start_speed_ = speed;
+        brake_start_x_ = truck.centre_of_gravity().x();
     }
-    if (result.samples.back().time < truck.time()) result.samples.push_back(make_sample(truck, path));
+
+    // driver and controls
+    driver_.set_speed_hold(driver_parameters_.speed_hold && !brake_started_);
+    driver_.advance(dt, fa, truck.cardan_angles().z(), speed);
+    controls_.steering_angle = driver_.steering_angle();
+    controls_.drive_torque = {0.0, 0.0, driver_.drive_torque(), driver_.drive_torque()};
+    for (int i = 0; i < wheel_count; ++i)
+        controls_.brake_torque[i] =
+            braking ? ramped_brake_torque(m.brake_torque[i < 2 ? 0 : 1], t, m.brake_start_time,
+                                          truck.parameters().brakes.ramp_time)
+                    : 0.0;
+    truck.set_controls(controls_);
+}
+
+void Manoeuvre::after_step(Truck& truck) {
+    const ManoeuvreConfig& m = config_;
+    ManoeuvreSummary& summary = result_.summary;
+    ++step_;
+    time_ = truck.time();
+    // monitors: every step, so peaks and lock times do not depend on the sample rate
+    for (int i = 0; i < wheel_count; ++i) {
+        const WheelState& w = truck.wheel(i);
+        if (w.is_locked && std::abs(w.longitudinal_velocity) > 0.5 && !summary.first_lock_time[i])
+            summary.first_lock_time[i] = truck.time();
+    }
+    for (int axle = 0; axle < 2; ++axle) {
+        const double left = truck.wheel(2 * axle).normal_force;
+        const double right = truck.wheel(2 * axle + 1).normal_force;
+        if (left + right > 0.0)
+            summary.peak_load_transfer_ratio[axle] =
+                std::max(summary.peak_load_transfer_ratio[axle], std::abs(right - left) / (left + right));
+    }
+    const Vec3 now = truck.cardan_angles();
+    summary.peak_roll_angle = std::max(summary.peak_roll_angle, std::abs(now.x()));
+    summary.peak_pitch_angle = std::max(summary.peak_pitch_angle, std::abs(now.y()));
+    const Vec3 fa_now = truck.front_axle_position_at_step_start();
+    const TruckParameters& p = truck.parameters();
+    gates_.check(outline_corners(p, fa_now, now.z()), truck.time());
+
+    if (step_ % sample_every_ == 0) {
+        result_.samples.push_back(make_sample(truck, *path_));
+        const Sample& s = result_.samples.back();
+        summary.peak_lateral_deviation = std::max(summary.peak_lateral_deviation, std::abs(s.path_deviation));
+        summary.peak_lateral_acceleration =
+            std::max(summary.peak_lateral_acceleration, std::abs(s.lateral_acceleration));
+    }
+
+    // end conditions
+    const Vec3 v_now = truck.velocity();
+    const double speed_now = std::hypot(v_now.x(), v_now.y());
+    if (brake_started_ && speed_now < m.standstill_speed) {
+        summary.stopped = true;
+        summary.stopping_time = truck.time() - m.brake_start_time;
+        summary.stopping_distance = truck.centre_of_gravity().x() - brake_start_x_;
+        summary.mean_deceleration = brake_start_speed_ / summary.stopping_time;
+        done_ = true;
+    } else if (m.kind == ManoeuvreKind::double_lane_change &&
+               outline_corners(p, fa_now, now.z())[2].x() > path_->end()) {
+        complete_ = true;
+        done_ = true;
+    }
+}
+
+ManoeuvreResult Manoeuvre::finish(const Truck& truck) {
+    ManoeuvreSummary& summary = result_.summary;
+    if (result_.samples.back().time < truck.time()) result_.samples.push_back(make_sample(truck, *path_));
     summary.duration = truck.time();
-    summary.gates_hit = gates.lanes_hit();
-    summary.worst_gate_excursion = gates.worst_excursion();
-    summary.gates_passed = complete && summary.gates_hit.empty();
-    return result;
+    summary.gates_hit = gates_.lanes_hit();
+    summary.worst_gate_excursion = gates_.worst_excursion();
+    summary.gates_passed = complete_ && summary.gates_hit.empty();
+    return std::move(result_);
 }
 
 }  // namespace cargodyn::vehicle

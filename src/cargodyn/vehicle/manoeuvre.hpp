@@ -3,12 +3,13 @@
 #pragma once
 
 #include <array>
-#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "cargodyn/vehicle/pid_driver.hpp"
+#include "cargodyn/vehicle/reference_path.hpp"
 #include "cargodyn/vehicle/truck.hpp"
 
 namespace cargodyn::vehicle {
@@ -76,16 +77,47 @@ struct ManoeuvreResult {
     ManoeuvreSummary summary;
 };
 
-/// Called once per step before the truck steps (co-simulation hook; may set the cargo wrench).
-using StepHook = std::function<void(Truck&)>;
+/// A manoeuvre as the truck's per-step controller: the driver, the brakes and the speed hold
+/// before each step; the monitors (wheel lock, load transfer, roll, gates), the samples and the
+/// end conditions after it. Whoever owns time — run_manoeuvre for the truck alone, the
+/// co-simulation coupler interval by interval — calls before_step, Truck::step, after_step until
+/// finished(). A copy is an independent manoeuvre in the same state (for checkpoints).
+class Manoeuvre {
+public:
+    /// Sets the truck's road friction and entry speed (Truck::set_speed resets its state).
+    Manoeuvre(Truck& truck, const ManoeuvreConfig& config, const DriverParameters& driver);
 
-/// Run one manoeuvre with the truck alone (the cargo wrench stays as the hook sets it).
+    /// The end conditions: standstill after braking, the lane change complete, the time limit.
+    bool finished() const;
+    /// Driver and controls for the step from the truck's current time.
+    void before_step(Truck& truck);
+    /// Monitors, samples and end conditions after Truck::step.
+    void after_step(Truck& truck);
+    /// The time series and the summary; call once, after the last step.
+    ManoeuvreResult finish(const Truck& truck);
+
+private:
+    ManoeuvreConfig config_;
+    DriverParameters driver_parameters_;
+    TruckControls controls_;
+    std::shared_ptr<const ReferencePath> path_;  ///< shared by copies: the driver points at it
+    PidDriver driver_;
+    GateMonitor gates_;
+    ManoeuvreResult result_;
+    double time_limit_;          ///< the loop runs while the time is below this [s]
+    long sample_every_;          ///< steps per sample
+    long step_ = 0;              ///< steps taken
+    double brake_start_speed_ = 0.0, brake_start_x_ = 0.0;
+    bool brake_started_ = false, complete_ = false, done_ = false;
+    double time_ = 0.0;          ///< the truck's time after the last step [s]
+};
+
+/// Run one manoeuvre with the truck alone (the cargo wrench stays as it is).
 ManoeuvreResult run_manoeuvre(const TruckParameters& truck, const ManoeuvreConfig& manoeuvre,
-                              const DriverParameters& driver, const StepHook& hook = {});
+                              const DriverParameters& driver);
 
 /// Run a manoeuvre on an existing truck (a user MJCF model, or one prepared by a test).
-ManoeuvreResult run_manoeuvre(Truck& truck, const ManoeuvreConfig& manoeuvre,
-                              const DriverParameters& driver, const StepHook& hook = {});
+ManoeuvreResult run_manoeuvre(Truck& truck, const ManoeuvreConfig& manoeuvre, const DriverParameters& driver);
 
 const char* manoeuvre_keyword(ManoeuvreKind kind);
 

@@ -158,8 +158,10 @@ inline CoupledRun run_coupled(const vehicle::TruckParameters& truck, cargo::Carg
     cosim::Coupler coupler(cargo, config, properties);
     auto model = make_coupled_truck(truck, properties, config.rigid_split);
     CoupledRun run;
-    run.result = vehicle::run_manoeuvre(*model, manoeuvre, vehicle::DriverParameters{},
-                                        [&](vehicle::Truck& t) { coupler.before_vehicle_step(t); });
+    vehicle::Manoeuvre controller(*model, manoeuvre, vehicle::DriverParameters{});
+    while (coupler.advance_interval(*model, controller)) {
+    }
+    run.result = controller.finish(*model);
     run.exchanges = coupler.records();
     return run;
 }

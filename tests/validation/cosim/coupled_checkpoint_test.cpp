@@ -1,14 +1,13 @@
 // A checkpoint of a coupled run restarts to the same result: braking at load case 3 with a small
 // granular cargo and the path-following driver, saved after 0.3 s (truck: Truck::save_state;
-// coupler and cargo: Coupler::save_state; driver: PidDriver copied, it is a plain value), run on
-// for 0.2 s; then fresh truck, cargo model and coupler are restored from the checkpoint and run
-// the same 0.2 s.
+// coupler and cargo: Coupler::save_state; the manoeuvre with its driver and monitors: copied, it
+// is a plain value), run on to 0.5 s; then fresh truck, cargo model and coupler are restored
+// from the checkpoint and run to the same time. Saved on an exchange point, and one vehicle step
+// into an interval (the coupler's interval end is a time, so the restart finishes that interval).
 // Reference: the uninterrupted run. Tolerance: none, every bit of the exchanged wrenches and of
 // the truck's final state must match (the restart takes the steps the run would have taken).
 
-#include "cargodyn/vehicle/brake_lock.hpp"
-#include "cargodyn/vehicle/pid_driver.hpp"
-#include "cargodyn/vehicle/reference_path.hpp"
+#include "cargodyn/vehicle/manoeuvre.hpp"
 
 #include <gtest/gtest.h>
 
@@ -36,38 +35,28 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
     return true;
 }
 
-/// The manoeuvre loop of vehicle::run_manoeuvre for straight braking, steps from where the truck
-/// is: driver, controls, coupler, truck step.
-void run_steps(vehicle::Truck& truck, vehicle::PidDriver& driver, cosim::Coupler& coupler,
-               const vehicle::ManoeuvreConfig& m, int steps) {
-    const double dt = truck.timestep();
-    for (int k = 0; k < steps; ++k) {
-        const double t = truck.time();
-        const Vec3 angles = truck.cardan_angles();
-        const Vec3 v = truck.velocity();
-        const double speed = v.x() * std::cos(angles.z()) + v.y() * std::sin(angles.z());
-        driver.set_speed_hold(false);
-        driver.advance(dt, truck.front_axle_position_at_step_start(), angles.z(), speed);
-        vehicle::TruckControls controls;
-        controls.road_friction = m.road_friction;
-        controls.steering_angle = driver.steering_angle();
-        for (int i = 0; i < vehicle::wheel_count; ++i)
-            controls.brake_torque[i] =
-                vehicle::ramped_brake_torque(m.brake_torque[i < 2 ? 0 : 1], t, m.brake_start_time,
-                                             truck.parameters().brakes.ramp_time);
-        truck.set_controls(controls);
-        coupler.before_vehicle_step(truck);
-        truck.step();
+/// Whole exchange intervals until the truck reaches `until` [s].
+void run_intervals(vehicle::Truck& truck, vehicle::Manoeuvre& manoeuvre, cosim::Coupler& coupler, double until) {
+    while (truck.time() < until - 1e-9 && coupler.advance_interval(truck, manoeuvre)) {
     }
 }
 
-TEST(CoupledCheckpoint, RestartGivesTheUninterruptedRunBitForBit) {
+/// Vehicle steps alone, without an exchange: stops inside an interval.
+void run_steps(vehicle::Truck& truck, vehicle::Manoeuvre& manoeuvre, int steps) {
+    for (int k = 0; k < steps; ++k) {
+        manoeuvre.before_step(truck);
+        truck.step();
+        manoeuvre.after_step(truck);
+    }
+}
+
+/// Run to 0.3 s (and `extra_steps` into the next interval), save, run on to 0.5 s; restore into
+/// fresh objects and run to 0.5 s again: every exchange after the save and the end state agree.
+void expect_restart_bit_for_bit(int extra_steps) {
     omp_set_num_threads(1);
-    constexpr int steps_before = 600;  // 0.3 s at 0.5 ms
-    constexpr int steps_after = 400;   // 0.2 s
+    constexpr double save_at = 0.3, end_at = 0.5;  // [s]
     const cargo::ParticleCargo settled = test::make_granular_cargo({});
     const vehicle::ManoeuvreConfig braking = test::short_braking(1.0, 0.1, 3);
-    const vehicle::ReferencePath path = vehicle::ReferencePath::straight(1e9);
     const cosim::CouplerConfig config;
 
     cargo::GranularCargoModel cargo(std::make_unique<cargo::ParticleCargo>(settled));
@@ -76,15 +65,15 @@ TEST(CoupledCheckpoint, RestartGivesTheUninterruptedRunBitForBit) {
 
     // the uninterrupted run, with a checkpoint on the way
     vehicle::Truck truck(parameters);
-    truck.set_speed(braking.entry_speed);
-    vehicle::PidDriver driver(vehicle::DriverParameters{}, path, braking.entry_speed);
+    vehicle::Manoeuvre manoeuvre(truck, braking, vehicle::DriverParameters{});
     cosim::Coupler coupler(cargo, config, properties);
-    run_steps(truck, driver, coupler, braking, steps_before);
+    run_intervals(truck, manoeuvre, coupler, save_at);
+    run_steps(truck, manoeuvre, extra_steps);
     const vehicle::TruckState truck_saved = truck.save_state();
     const cosim::CouplerState coupler_saved = coupler.save_state();
-    const vehicle::PidDriver driver_saved = driver;
+    const vehicle::Manoeuvre manoeuvre_saved = manoeuvre;
     const std::size_t records_saved = coupler.records().size();
-    run_steps(truck, driver, coupler, braking, steps_after);
+    run_intervals(truck, manoeuvre, coupler, end_at);
     const vehicle::TruckState truck_end = truck.save_state();
 
     // the restart: new objects, the cargo model built from the unmoved settled state
@@ -93,8 +82,8 @@ TEST(CoupledCheckpoint, RestartGivesTheUninterruptedRunBitForBit) {
     cosim::Coupler coupler_restarted(cargo_restarted, config, properties);
     truck_restarted.restore_state(truck_saved);
     coupler_restarted.restore_state(coupler_saved);
-    vehicle::PidDriver driver_restarted = driver_saved;
-    run_steps(truck_restarted, driver_restarted, coupler_restarted, braking, steps_after);
+    vehicle::Manoeuvre manoeuvre_restarted = manoeuvre_saved;
+    run_intervals(truck_restarted, manoeuvre_restarted, coupler_restarted, end_at);
     const vehicle::TruckState restarted_end = truck_restarted.save_state();
 
     const auto& a = coupler.records();
@@ -110,13 +99,26 @@ TEST(CoupledCheckpoint, RestartGivesTheUninterruptedRunBitForBit) {
             << "interval " << k << " after the restart, t = " << ra.time << ": "
             << ra.cargo.force.transpose() << " vs " << b[k].cargo.force.transpose();
     }
+    // the first exchange after a mid-interval save closes the interval it was saved in
+    if (extra_steps > 0) EXPECT_GT(b.front().time - truck_saved.time, 0.0);
     EXPECT_TRUE(same_bits(truck_end.time, restarted_end.time));
     EXPECT_TRUE(same_bits(truck_end.qpos, restarted_end.qpos));
     EXPECT_TRUE(same_bits(truck_end.qvel, restarted_end.qvel));
     EXPECT_TRUE(same_bits(cargo.time(), cargo_restarted.time()));
-    EXPECT_TRUE(same_bits(driver.steering_angle(), driver_restarted.steering_angle()));
+    const auto result = manoeuvre.finish(truck);
+    const auto result_restarted = manoeuvre_restarted.finish(truck_restarted);
+    EXPECT_TRUE(same_bits(result.samples.back().steering_angle, result_restarted.samples.back().steering_angle));
+    EXPECT_TRUE(same_bits(result.summary.peak_pitch_angle, result_restarted.summary.peak_pitch_angle));
     // the part compared is not at rest: the truck is braking and the cargo surging
     EXPECT_LT(truck_end.qvel[0], truck_saved.qvel[0] - 0.5);
+}
+
+TEST(CoupledCheckpoint, RestartOnAnExchangePointGivesTheUninterruptedRunBitForBit) {
+    expect_restart_bit_for_bit(0);
+}
+
+TEST(CoupledCheckpoint, RestartInsideAnIntervalGivesTheUninterruptedRunBitForBit) {
+    expect_restart_bit_for_bit(1);
 }
 
 }  // namespace
