@@ -124,6 +124,7 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
     FrameClock frames(dir, s.output.frames_per_second);
     Progress progress("coupled run, " + cargo->label(), vehicle.manoeuvre.time_limit, quiet);
     vehicle::Truck truck(vehicle.truck);
+    coupler.hold_initial_wrench(truck);  // loaded through the steady run before t = 0
     vehicle::Manoeuvre manoeuvre(truck, vehicle.manoeuvre, vehicle.driver);
     // the manoeuvre as a loop over exchange intervals; frames and progress observe it
     frames.maybe_write(*cargo);

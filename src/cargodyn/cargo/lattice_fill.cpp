@@ -10,12 +10,14 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <tuple>
 
 namespace cargodyn::cargo {
 
 namespace {
 
-/// FCC lattice sites inside `part`, at least one radius (plus gap) from its walls, lowest first.
+/// FCC lattice sites inside `part`, at least one radius (plus gap) from its walls, lowest first
+/// and, within a layer, nearest the compartment's vertical centre line first.
 std::vector<Vec3> lattice_sites(const geometry::TriangleMesh& part, const FillSpec& spec) {
     const double d = 2.0 * spec.radius * (1.0 + spec.gap);  // nearest-neighbour distance
     const double a = std::sqrt(2.0) * d;                     // cubic lattice constant
@@ -51,8 +53,17 @@ std::vector<Vec3> lattice_sites(const geometry::TriangleMesh& part, const FillSp
                     if (walls.find_contacts(p, clearance, c, 8) > 0) continue;
                     sites.push_back(p);
                 }
-    std::stable_sort(sites.begin(), sites.end(),
-                     [](const Vec3& p, const Vec3& q) { return p.z() < q.z(); });
+    // lowest layer first; inside a layer from the compartment's vertical centre line outwards,
+    // mirror images next to each other, so that a fill by mass that ends inside a layer still
+    // has its centre of gravity on the compartment's planes of symmetry (the lattice order once
+    // filled the last layer from -y, 27.5 mm off centre for the demo's 10 t). Distances are
+    // compared in nanometres: mirrored sites differ in round-off only.
+    const auto key = [&](const Vec3& p) {
+        const auto nm = [](double v) { return std::llround(v * 1e9); };
+        return std::tuple(nm(p.z()), nm(std::abs(p.y() - centre.y())), nm(std::abs(p.x() - centre.x())),
+                          p.y() > centre.y(), p.x() > centre.x());
+    };
+    std::sort(sites.begin(), sites.end(), [&](const Vec3& p, const Vec3& q) { return key(p) < key(q); });
     return sites;
 }
 

@@ -31,12 +31,17 @@ void Coupler::begin(vehicle::Truck& truck) {
     started_ = true;
     interval_start_ = truck.time();
     start_motion_ = truck.tank_motion();
+    hold_initial_wrench(truck);
+    coupling_seconds_ += seconds_since(clock_start);
+}
+
+void Coupler::hold_initial_wrench(vehicle::Truck& truck) const {
     // first interval: with the split, particles and rigid twin weigh the same at rest; without
     // it, the vehicle holds the rigid cargo's wrench (its weight) until the first exchange, so
     // that the loaded truck does not start from an unloaded tank
-    truck.set_cargo_wrench(config_.rigid_split ? Wrench{}
-                                               : cargo::rigid_cargo_wrench(rigid_, start_motion_, config_.gravity_world));
-    coupling_seconds_ += seconds_since(clock_start);
+    truck.set_cargo_wrench(config_.rigid_split
+                               ? Wrench{}
+                               : cargo::rigid_cargo_wrench(rigid_, truck.tank_motion(), config_.gravity_world));
 }
 
 std::optional<ExchangeRecord> Coupler::advance_interval(vehicle::Truck& truck, vehicle::Manoeuvre& manoeuvre) {

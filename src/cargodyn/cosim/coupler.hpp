@@ -63,6 +63,10 @@ public:
     /// The interval's end is a time, not a step count, so a run restored between two steps
     /// continues the interval it was in. A manoeuvre is a loop of these until it is finished.
     std::optional<ExchangeRecord> advance_interval(vehicle::Truck& truck, vehicle::Manoeuvre& manoeuvre);
+    /// Set the wrench the truck holds until the first exchange: zero with the split, else the
+    /// rigid cargo's (its weight), so that the truck is loaded from the start. begin() sets it
+    /// again; call this before the truck's steady run (vehicle::Manoeuvre) as well.
+    void hold_initial_wrench(vehicle::Truck& truck) const;
     /// The exchange alone, for a master that steps the truck itself: the truck must stand at the
     /// end of the current interval. The first call (and advance_interval's) starts the clock.
     const ExchangeRecord& exchange(vehicle::Truck& truck);

@@ -205,6 +205,7 @@ VehicleScenario load_vehicle_scenario(const std::filesystem::path& file) {
         mc.entry_speed = m.number("entry_speed", Range::closed(0.0, 40.0, "m/s"));
     mc.time_limit = m.number("time_limit", duration, Range::positive("s"));
     mc.road_friction = m.number("road_friction", mc.road_friction, Range{0.0, 2.0, true, false, ""});
+    mc.settle_time = m.number("settle_time", mc.settle_time, Range::closed(0.0, 60.0, "s"));
     if (mc.kind == vehicle::ManoeuvreKind::braking) {
         const bool explicit_torque = m.has("brake_torque_front") || m.has("brake_torque_rear");
         if (m.has("load_case") == explicit_torque)

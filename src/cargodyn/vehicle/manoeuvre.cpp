@@ -111,9 +111,41 @@ Manoeuvre::Manoeuvre(Truck& truck, const ManoeuvreConfig& m, const DriverParamet
       time_limit_(m.time_limit - 0.5 * truck.timestep()),
       sample_every_(std::max(1L, std::lround(1.0 / (m.sample_rate * truck.timestep())))),
       time_(truck.time()) {
+    run_to_steady_state(truck);
     result_.summary.kind = manoeuvre_keyword(m.kind);
     result_.summary.entry_speed = m.entry_speed;
     result_.samples.push_back(make_sample(truck, *path_));
+}
+
+void Manoeuvre::run_to_steady_state(Truck& truck) {
+    const double dt = truck.timestep();
+    const double start = truck.front_axle_position().x();
+    // straight ahead: the run may be longer than a lane change's run-up
+    const ReferencePath straight = ReferencePath::straight(1e9);
+    driver_.follow(straight);
+    // feed-forward of the rolling resistance of all four wheels, driven by the two rear ones, so
+    // that the speed hold does not lag behind it (it would take ~10 s to wind up)
+    const TruckParameters& p = truck.parameters();
+    const double resistance = 0.5 * (p.front_axle.tyre.similarity.rolling_resistance +
+                                     p.rear_axle.tyre.similarity.rolling_resistance) *
+                              total_mass(p) * standard_gravity;
+    driver_.preset_drive_torque(0.5 * resistance * p.rear_axle.tyre.unloaded_radius);
+    const auto steps = std::lround(config_.settle_time / dt);
+    for (long k = 0; k < steps; ++k) {
+        // the speed held whatever the manoeuvre asks later, so that it starts at its entry speed
+        driver_.set_speed_hold(true);
+        driver_.advance(dt, truck.front_axle_position_at_step_start(), truck.cardan_angles().z(),
+                        forward_speed(truck));
+        controls_.steering_angle = driver_.steering_angle();
+        controls_.drive_torque = {0.0, 0.0, driver_.drive_torque(), driver_.drive_torque()};
+        controls_.brake_torque = {};
+        truck.set_controls(controls_);
+        truck.step();
+    }
+    driver_.follow(*path_);
+    truck.restart_clock(truck.front_axle_position().x() - start);
+    truck.take_static_normal_forces();
+    time_ = truck.time();
 }
 
 bool Manoeuvre::finished() const { return done_ || time_ >= time_limit_; }

@@ -31,6 +31,9 @@ struct ManoeuvreConfig {
     double run_up = 30.0;                    ///< distance from the start to the first gate [m]
     double lane_offset = 3.5;                ///< ISO 3888-1 offset of the cone lines [m]
     double sample_rate = 500.0;              ///< timeseries rows per second [1/s]
+    /// Before t = 0 the truck runs straight at the entry speed, speed held, for this long, and
+    /// the manoeuvre starts from the steady state it reached [s] (Manoeuvre::Manoeuvre).
+    double settle_time = 2.0;
 };
 
 /// One row of the time series.
@@ -84,7 +87,12 @@ struct ManoeuvreResult {
 /// finished(). A copy is an independent manoeuvre in the same state (for checkpoints).
 class Manoeuvre {
 public:
-    /// Sets the truck's road friction and entry speed (Truck::set_speed resets its state).
+    /// Sets the truck's road friction and entry speed (Truck::set_speed resets its state), then
+    /// runs it straight ahead with the speed held for settle_time, the driver following the
+    /// path's straight start, until suspension and tyres are at rest with the load; moves it back
+    /// to the start and restarts the clock at 0. The normal forces it then has are the wheels'
+    /// static ones, F_z / F_z,static = 1 at t = 0. Without this the truck began in the lever-rule
+    /// design position and its normal forces swung by 0.3 % over the first half second.
     Manoeuvre(Truck& truck, const ManoeuvreConfig& config, const DriverParameters& driver);
 
     /// The end conditions: standstill after braking, the lane change complete, the time limit.
@@ -97,6 +105,9 @@ public:
     ManoeuvreResult finish(const Truck& truck);
 
 private:
+    /// The steady straight run before t = 0 (see the constructor).
+    void run_to_steady_state(Truck& truck);
+
     ManoeuvreConfig config_;
     DriverParameters driver_parameters_;
     TruckControls controls_;

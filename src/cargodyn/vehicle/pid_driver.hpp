@@ -33,6 +33,20 @@ public:
     double drive_torque() const { return drive_torque_; }      ///< per rear wheel [N m]
     double preview_deviation() const { return deviation_; }    ///< y_path - y_preview [m]
     void set_speed_hold(bool on) { speed_hold_ = on; }
+    /// Start the speed hold at this drive torque per driven wheel [N m], as if its integral had
+    /// wound up to it (a feed-forward of the steady resistance, so that it does not lag).
+    void preset_drive_torque(double torque) {
+        if (p_.speed_integral_gain > 0.0) speed_error_integral_ = torque / p_.speed_integral_gain;
+    }
+    /// Follow another path from now on: the speed hold keeps its state, the path controller
+    /// starts afresh (no deviation integral, no derivative from the old path); the steering
+    /// actuator stays where it is.
+    void follow(const ReferencePath& path) {
+        path_ = &path;
+        deviation_integral_ = 0.0;
+        deviation_ = previous_deviation_ = 0.0;
+        first_ = true;
+    }
 
 private:
     DriverParameters p_;

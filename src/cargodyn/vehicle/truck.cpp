@@ -139,6 +139,18 @@ void Truck::set_speed(double speed) {
     front_axle_at_step_start_ = front_axle_position();
 }
 
+void Truck::restart_clock(double distance) {
+    data_->qpos[model_->jnt_qposadr[model_->dof_jntid[dofs_->x_dof]]] -= distance;
+
+    data_->time = 0.0;
+    front_axle_at_step_start_.x() -= distance;
+    kinematics_stale_ = true;
+}
+
+void Truck::take_static_normal_forces() {
+    for (auto& w : wheels_) w.static_normal_force = w.normal_force;
+}
+
 void Truck::step() {
     // positions, velocities, mass matrix and bias forces of the current state (t_n)
     mj_step1(model_, data_);

@@ -83,6 +83,12 @@ public:
     /// Put the truck in its design position moving straight ahead at `speed` [m/s], wheels
     /// free rolling, tyre transient states at rest.
     void set_speed(double speed);
+    /// Restart the clock at 0 with the truck moved back by `distance` along world x, its state
+    /// otherwise kept: the end of the steady run that precedes a manoeuvre.
+    void restart_clock(double distance);
+    /// Take each wheel's present normal force as its static one (F_z,static of F_z / F_z,static):
+    /// the loaded truck's equilibrium, once it has reached it.
+    void take_static_normal_forces();
     void set_controls(const TruckControls& controls) { controls_ = controls; }
     const TruckControls& controls() const { return controls_; }
 

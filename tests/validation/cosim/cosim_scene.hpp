@@ -158,6 +158,7 @@ inline CoupledRun run_coupled(const vehicle::TruckParameters& truck, cargo::Carg
     cosim::Coupler coupler(cargo, config, properties);
     auto model = make_coupled_truck(truck, properties, config.rigid_split);
     CoupledRun run;
+    coupler.hold_initial_wrench(*model);
     vehicle::Manoeuvre controller(*model, manoeuvre, vehicle::DriverParameters{});
     while (coupler.advance_interval(*model, controller)) {
     }
