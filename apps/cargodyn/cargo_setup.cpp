@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <optional>
+#include <sstream>
 
 namespace cargodyn::app {
 
@@ -270,6 +271,29 @@ SettledCargo make_settled_liquid(const Scenario& s, bool quiet) {
 }
 
 }  // namespace
+
+std::string check_checkpoint(const Scenario& s) {
+    const auto& file = *s.cargo.checkpoint;
+    const std::string made_with = s.cargo.settles_as == scenario::CargoModelKind::liquid
+                                      ? io::read_liquid_checkpoint(file).fingerprint
+                                      : io::read_checkpoint(file).fingerprint;
+    const std::string wanted = fingerprint(s);
+    if (made_with == wanted) return "";
+    // the fingerprints are "key=value" words: name the ones that differ
+    const auto words = [](const std::string& text) {
+        std::vector<std::string> out;
+        std::istringstream in(text);
+        for (std::string w; in >> w;) out.push_back(w);
+        return out;
+    };
+    const auto a = words(made_with), b = words(wanted);
+    std::string differences;
+    for (std::size_t k = 0; k < std::max(a.size(), b.size()); ++k) {
+        const std::string x = k < a.size() ? a[k] : "(none)", y = k < b.size() ? b[k] : "(none)";
+        if (x != y) differences += fmt::format("{}{} in the checkpoint, {} here", differences.empty() ? "" : "; ", x, y);
+    }
+    return differences.empty() ? "the fingerprints differ" : differences;
+}
 
 SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
     if (s.cargo.settles_as == scenario::CargoModelKind::liquid) return make_settled_liquid(s, quiet);

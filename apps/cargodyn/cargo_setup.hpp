@@ -29,6 +29,12 @@ cargo::SettlingParams make_settling(const scenario::SettlingConfig& s);
 /// Identifies a settled state: everything that went into filling and settling it.
 std::string fingerprint(const scenario::Scenario& s);
 
+/// Read the scenario's [cargo] checkpoint whole, as the run will (the model it settles as decides
+/// granular or liquid); throws IoError for a file that is not one. Returns the differences
+/// between the fingerprint it was made with and the scenario's ("" when they agree): a
+/// checkpoint of another tank or cargo is loaded as it is, which check reports.
+std::string check_checkpoint(const scenario::Scenario& s);
+
 /// A settled particle cargo (granular or liquid, as the scenario's cargo settles: a rigid cargo
 /// settles as the particle model its table describes), and how it came to be.
 struct SettledCargo {

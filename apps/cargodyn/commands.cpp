@@ -53,16 +53,25 @@ void in_run_directory(const std::filesystem::path& out, Body&& body) {
 }  // namespace
 
 int check(const std::filesystem::path& file, const CommonOptions& options) {
+    // everything a run reads, the files the scenario names included, so that a scenario that
+    // passes does not fail on its input later
     const auto s = load(file, options);
+    std::string warnings;
     if (s.has_cargo) {
         make_tank(s);  // the mesh must be closed and oriented
         (void)time_step(s);
+        if (s.motion) (void)make_motion(*s.motion);  // a table: read and checked row by row
+        if (s.cargo.checkpoint)
+            if (const auto differences = check_checkpoint(s); !differences.empty())
+                warnings += fmt::format("warning: [cargo] checkpoint {} was settled from other inputs ({}); "
+                                        "it is used as it is\n",
+                                        s.cargo.checkpoint->string(), differences);
     }
     if (s.has_vehicle) {
         (void)scenario::load_vehicle_scenario(file);
         (void)scenario::load_coupling(file);
     }
-    fmt::print("{}: ok\n{}\n", file.string(), scenario::describe(s));
+    fmt::print("{}: ok\n{}{}\n", file.string(), warnings, scenario::describe(s));
     return 0;
 }
 

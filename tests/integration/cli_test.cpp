@@ -136,6 +136,42 @@ TEST_F(Cli, CheckValidatesWithoutRunning) {
     EXPECT_NE(r.output.find("ok"), std::string::npos);
 }
 
+// check reads the files a scenario names, as the run will: a scenario that passes check does not
+// fail on its input later
+TEST_F(Cli, CheckReadsTheMotionTable) {
+    write("table.csv", "time,x,y,z,roll,pitch,yaw\n0,0,0,0,0,0,0\n0.2,0.01,0,0,0,0,0\n0.1,0.02,0,0,0,0,0\n");
+    const auto file = write("table.toml", scenario("kind = \"constant_acceleration\"\nacceleration = [-3.0, 0.0, 0.0]",
+                                                   "kind = \"table\"\ntable = \"table.csv\""));
+    const Result r = run_cli("check " + file.string());
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("table.csv:4: time 0.1 s is not after the previous row's 0.2 s"), std::string::npos)
+        << r.output;
+}
+
+TEST_F(Cli, CheckRefusesACheckpointThatIsNotOne) {
+    write("not.ckpt", "this is not a checkpoint\n");
+    const auto file = write("ckpt.toml", scenario("fill_fraction = 0.4", "fill_fraction = 0.4\ncheckpoint = \"not.ckpt\""));
+    const Result r = run_cli("check " + file.string());
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("not.ckpt"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, CheckNamesWhatACheckpointOfAnotherCargoWasSettledFrom) {
+    const auto first = write("first.toml", scenario());
+    ASSERT_EQ(run_cli("settle -q " + first.string() + " -o " + (dir_ / "settled").string()).exit_code, 0);
+    // the same cargo: no warning; another friction: a warning naming it, and the run still goes
+    const auto same = write("same.toml", scenario("fill_fraction = 0.4", "fill_fraction = 0.4\ncheckpoint = \"settled/settled.ckpt\""));
+    const Result ok = run_cli("check " + same.string());
+    EXPECT_EQ(ok.exit_code, 0) << ok.output;
+    EXPECT_EQ(ok.output.find("warning"), std::string::npos) << ok.output;
+    std::string other_text = scenario("fill_fraction = 0.4", "fill_fraction = 0.4\ncheckpoint = \"settled/settled.ckpt\"");
+    other_text.replace(other_text.find("young_modulus = 5e6"), 19, "young_modulus = 5e6\nfriction = 0.3");
+    const Result warned = run_cli("check " + write("other.toml", other_text).string());
+    EXPECT_EQ(warned.exit_code, 0) << warned.output;
+    EXPECT_NE(warned.output.find("warning: [cargo] checkpoint"), std::string::npos) << warned.output;
+    EXPECT_NE(warned.output.find("mu=0.5 in the checkpoint, mu=0.3 here"), std::string::npos) << warned.output;
+}
+
 struct BadCase {
     const char* name;
     const char* from;

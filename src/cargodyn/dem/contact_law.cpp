@@ -1,6 +1,6 @@
 #include "cargodyn/dem/contact_law.hpp"
 
-#include <stdexcept>
+#include "cargodyn/core/error.hpp"
 
 namespace cargodyn::dem {
 
@@ -20,7 +20,7 @@ ContactLawTable make(const std::string& keyword, const std::vector<Material>& ma
         if (keyword == Law::keyword) return make_pair_table<Law>(materials);
         return make<I + 1>(keyword, materials);
     } else {
-        throw std::invalid_argument("unknown contact law '" + keyword + "'");
+        throw ScenarioError("unknown contact law '" + keyword + "'");
     }
 }
 }  // namespace

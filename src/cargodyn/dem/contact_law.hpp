@@ -18,7 +18,7 @@ using ContactLawTable = std::variant<PairTable<LinearSpringDashpot::Pair>, PairT
 
 /// Keywords of all laws, in variant order (for scenario messages).
 std::vector<std::string> contact_law_keywords();
-/// Pair table of the law named `keyword`; throws std::invalid_argument for an unknown one.
+/// Pair table of the law named `keyword`; throws ScenarioError for an unknown one.
 ContactLawTable make_contact_law(const std::string& keyword, const std::vector<Material>& materials);
 /// Keyword of the law held.
 std::string keyword_of(const ContactLawTable& law);

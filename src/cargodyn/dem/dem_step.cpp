@@ -801,7 +801,7 @@ void DemStep::per_particle_pass(ParticleSet& set, const Table& table, const Body
     const bool clear_far_history = clear_far_wall_history_;
     double largest = 0.0;
     std::size_t bad = n;
-    // the same operations in the same order as gather_pair_forces, add_wall_forces,
+    // the same operations in the same order as the staged step's add_wall_forces,
     // add_body_forces, integrate_velocity_half and check, one particle at a time
 #pragma omp parallel reduction(max : largest) reduction(min : bad)
     {

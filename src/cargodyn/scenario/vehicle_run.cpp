@@ -1,5 +1,6 @@
-// Vehicle run: manoeuvre, CSV and JSON writers, figure script. (CSV/JSON are written here rather
-// than in io/ because io's writers do not exist yet; move them there when they do.)
+// Vehicle run: manoeuvre, CSV and JSON writers, figure script. (The vehicle side writes its CSV
+// and JSON here, in the format its results have always had, rather than with io's CsvWriter and
+// JsonValue, which came later; moving to them needs a byte-for-byte check of every result.)
 
 #include "cargodyn/scenario/vehicle_run.hpp"
 

@@ -84,7 +84,7 @@ void read_axle(TableReader& r, AxleParameters& a) {
 void check_consistent(const TruckParameters& t, const std::filesystem::path& file) {
     try {
         vehicle::check_truck_parameters(t);
-    } catch (const std::invalid_argument& e) {
+    } catch (const ScenarioError& e) {
         throw ScenarioError(fmt::format("{}: vehicle parameters: {}", file.string(), e.what()));
     }
 }

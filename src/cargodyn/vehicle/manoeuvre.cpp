@@ -6,7 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include "cargodyn/core/error.hpp"
 
 namespace cargodyn::vehicle {
 
@@ -15,7 +15,7 @@ std::array<double, 2> brake_load_case(int load_case) {
         case 1: return {10000.0, 5000.0};
         case 2: return {13000.0, 6500.0};
         case 3: return {16000.0, 8000.0};
-        default: throw std::invalid_argument("brake load case must be 1, 2 or 3");
+        default: throw ScenarioError("brake load case must be 1, 2 or 3");
     }
 }
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+#include "cargodyn/core/error.hpp"
 
 namespace cargodyn::vehicle {
 
@@ -48,9 +48,9 @@ double relax(double deflection, double slip_velocity, double speed, double lengt
 SimilarityTyre::SimilarityTyre(const SimilarityTyreParameters& p) : p_(p) {
     if (!(p.longitudinal_shape > 1.0 && p.longitudinal_shape < 2.0) ||
         !(p.lateral_shape > 1.0 && p.lateral_shape < 2.0))
-        throw std::invalid_argument("similarity tyre: Magic Formula shape factors C must lie in (1, 2)");
+        throw ScenarioError("similarity tyre: Magic Formula shape factors C must lie in (1, 2)");
     if (!(p.longitudinal_curvature < 1.0) || !(p.lateral_curvature < 1.0))
-        throw std::invalid_argument("similarity tyre: Magic Formula curvature factors E must be < 1");
+        throw ScenarioError("similarity tyre: Magic Formula curvature factors E must be < 1");
     const double d0 = p.reference_friction * p.reference_load;
     bx_ = p.longitudinal_stiffness / (p.longitudinal_shape * d0);
     by_ = p.cornering_stiffness / (p.lateral_shape * d0);

@@ -3,7 +3,7 @@
 #include "cargodyn/vehicle/truck_parameters.hpp"
 
 #include <cmath>
-#include <stdexcept>
+#include "cargodyn/core/error.hpp"
 #include <string>
 
 namespace cargodyn::vehicle {
@@ -68,7 +68,7 @@ Vec3 centre_of_gravity(const TruckParameters& t) {
 double wheelbase(const TruckParameters& t) { return t.front_axle.position_x - t.rear_axle.position_x; }
 
 void check_truck_parameters(const TruckParameters& t) {
-    const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+    const auto fail = [](const std::string& what) { throw ScenarioError(what); };
     if (!(wheelbase(t) > 0.5)) fail("front axle must lie at least 0.5 m ahead of the rear axle");
     if (!(t.track > 0.2)) fail("track must exceed 0.2 m");
     const auto loads = static_axle_loads(t);

@@ -136,7 +136,7 @@ double static_wheel_centre_height(const AxleParameters& axle, double axle_load);
 /// Wheelbase: front axle x minus rear axle x [m].
 double wheelbase(const TruckParameters& truck);
 
-/// Throw std::invalid_argument naming the quantity if a combination of parameters is not
+/// Throw ScenarioError naming the quantity if a combination of parameters is not
 /// physical (the TOML layer has already checked each value's range and adds the file name).
 void check_truck_parameters(const TruckParameters& truck);
 

@@ -44,7 +44,7 @@ struct SimilarityTyreParameters;
 /// The tyre models a vehicle file can name, by keyword ("similarity").
 std::vector<std::string> tyre_model_keywords();
 
-/// Build the model named `keyword`; throws std::invalid_argument listing the known keywords.
+/// Build the model named `keyword`; throws ScenarioError listing the known keywords.
 std::unique_ptr<TyreModel> make_tyre_model(const std::string& keyword,
                                            const SimilarityTyreParameters& parameters);
 

@@ -1,7 +1,7 @@
 // The list of tyre models a vehicle file can name (house-style B.6: one checked-in table).
 
 #include <array>
-#include <stdexcept>
+#include "cargodyn/core/error.hpp"
 
 #include "cargodyn/vehicle/similarity_tyre.hpp"
 #include "cargodyn/vehicle/tyre_model.hpp"
@@ -36,7 +36,7 @@ std::unique_ptr<TyreModel> make_tyre_model(const std::string& keyword,
         if (keyword == entry.keyword) return entry.make(parameters);
     std::string known;
     for (const auto& name : tyre_model_keywords()) known += (known.empty() ? "" : ", ") + name;
-    throw std::invalid_argument("unknown tyre model '" + keyword + "'; known: " + known);
+    throw ScenarioError("unknown tyre model '" + keyword + "'; known: " + known);
 }
 
 }  // namespace cargodyn::vehicle
