@@ -1,5 +1,6 @@
-// The co-simulation master: advances vehicle and cargo interval by interval. The vehicle goes
-// first over an exchange interval with the cargo wrench held from the previous one; then the
+// The co-simulation master: owns the exchange interval and advances vehicle and cargo interval by
+// interval (advance_interval). The vehicle goes first over an exchange interval, the manoeuvre
+// controlling each of its steps, with the cargo wrench held from the previous one; then the
 // cargo follows over the same interval, its tank motion interpolated between the two exchange
 // points, and returns the mean wrench the vehicle will hold over the next interval.
 //

@@ -1,4 +1,5 @@
-// Manoeuvre loop: driver -> controls -> (hook: cargo wrench) -> truck step -> monitors and samples.
+// A manoeuvre as the truck's per-step controller: the steady run before t = 0, then driver and
+// controls before each step, monitors and samples after it; run_manoeuvre drives it alone.
 
 #include "cargodyn/vehicle/manoeuvre.hpp"
 
