@@ -92,7 +92,15 @@ cargodyn_library(cargodyn_scenario scenario EXCLUDE ${toml_files} "vehicle_.*"
 
 add_executable(cargodyn ${PROJECT_SOURCE_DIR}/apps/cargodyn/main.cpp)
 file(GLOB app_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/cargodyn/*.cpp)
-target_sources(cargodyn PRIVATE ${app_sources})
+# the version and the commit the program is built from, refreshed at every build
+set(version_source ${CMAKE_BINARY_DIR}/generated/version.cpp)
+add_custom_target(cargodyn_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${version_source}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${version_source})
+target_sources(cargodyn PRIVATE ${app_sources} ${version_source})
+target_include_directories(cargodyn PRIVATE ${PROJECT_SOURCE_DIR}/apps/cargodyn)
+add_dependencies(cargodyn cargodyn_version)
 target_link_libraries(cargodyn PRIVATE cargodyn_scenario cargodyn_cargo_models CLI11::CLI11)
 target_compile_definitions(cargodyn PRIVATE
   CARGODYN_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")

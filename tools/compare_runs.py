@@ -79,6 +79,10 @@ def row_of(run_dir, columns, summary):
     return [fmt(values[name]) if name in values else fmt(summary.get(key)) for name, key in COLUMNS]
 
 
+def commit_of(summary):
+    return (summary.get("provenance") or {}).get("commit", "unrecorded")
+
+
 def main(argv):
     if len(argv) < 3:
         print(__doc__)
@@ -86,6 +90,11 @@ def main(argv):
     out, run_dirs = argv[1], argv[2:]
     os.makedirs(out, exist_ok=True)
     runs = [plot_vehicle.read_run(d) for d in run_dirs]
+    commits = {d: commit_of(r[1]) for d, r in zip(run_dirs, runs)}
+    if len(set(commits.values())) > 1:
+        sys.stderr.write("compare_runs: warning: the runs were made by different builds (%s); their "
+                         "differences need not be the cargo's\n" %
+                         ", ".join("%s: %s" % (d, c) for d, c in commits.items()))
     rows = [row_of(d, r[0], r[1]) for d, r in zip(run_dirs, runs)]
     labels = ["%s, %s" % (row[0], row[1]) for row in rows]
     for kind, draw in (("braking", plot_vehicle.braking_figure), ("lane_change", plot_vehicle.lane_change_figure)):

@@ -1,4 +1,5 @@
 #include "cargo_run.hpp"
+#include "provenance.hpp"
 
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/core/progress.hpp"
@@ -97,6 +98,7 @@ void write_summary(const scenario::Scenario& s, const cargo::SettlingFacts& sett
     o["cargo_weight_N"] = mass * standard_gravity;
     peaks.add_to(o);
     cargo.add_summary_tail(o);
+    o["provenance"] = provenance(s.run.threads);
     io::write_json_file(file, o);
 }
 

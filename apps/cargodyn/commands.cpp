@@ -3,6 +3,7 @@
 #include "cargo_setup.hpp"
 #include "coupled_run.hpp"
 #include "commands.hpp"
+#include "provenance.hpp"
 
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/scenario/coupling_config.hpp"
@@ -93,7 +94,7 @@ int run(const std::filesystem::path& file, const std::filesystem::path& out,
     if (s.has_vehicle && !s.has_cargo) {  // the truck alone, with its rigid cargo
         const auto vehicle = scenario::load_vehicle_scenario(file);
         in_run_directory(out, [&](io::RunDirectory& dir) {
-            scenario::run_vehicle_scenario(vehicle, dir.temporary(), options.quiet);
+            scenario::run_vehicle_scenario(vehicle, dir.temporary(), options.quiet, provenance_json(s.run.threads));
         });
         if (!options.quiet) fmt::print("results in {}\n", out.string());
         return 0;

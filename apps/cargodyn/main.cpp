@@ -1,5 +1,6 @@
 // cargodyn command-line program: check, settle, run, serve, compare, report.
 #include "commands.hpp"
+#include "provenance.hpp"
 #include "coupled_run.hpp"
 
 #include "cargodyn/core/error.hpp"
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
     using namespace cargodyn;
     CLI::App cli{"cargodyn: sloshing granular and liquid cargo in transport vehicles"};
     cli.require_subcommand(1);
+    cli.set_version_flag("--version", app::version_line());
     app::CommonOptions common;
     cli.add_flag("-q,--quiet", common.quiet, "no progress output");
     cli.add_option("-j,--threads", common.threads, "OpenMP threads (overrides [run] threads)");

@@ -129,6 +129,22 @@ figures = false
               std::string::npos);
 }
 
+// provenance: the program names its version and commit, and every result records them
+TEST_F(Cli, VersionNamesTheCommitAndEveryResultRecordsIt) {
+    const Result v = run_cli("--version");
+    EXPECT_EQ(v.exit_code, 0) << v.output;
+    const auto at = v.output.find("(commit ");
+    ASSERT_NE(at, std::string::npos) << v.output;
+    const std::string commit = v.output.substr(at + 8, v.output.find(')', at) - at - 8);
+    EXPECT_FALSE(commit.empty());
+    const auto file = write("tiny.toml", scenario());
+    const auto out = dir_ / "out";
+    ASSERT_EQ(run_cli("run -q -j 1 " + file.string() + " -o " + out.string()).exit_code, 0);
+    const std::string summary = testing_support::read_file(out / "summary.json");
+    EXPECT_NE(summary.find("\"commit\": \"" + commit + "\""), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"threads\": 1"), std::string::npos) << summary;
+}
+
 TEST_F(Cli, CheckValidatesWithoutRunning) {
     const auto file = write("tiny.toml", scenario());
     const Result r = run_cli("check " + file.string());

@@ -73,7 +73,7 @@ void write_vehicle_timeseries(const vehicle::ManoeuvreResult& result,
 }
 
 void write_vehicle_summary(const VehicleScenario& sc, const vehicle::ManoeuvreResult& result,
-                           const std::filesystem::path& file) {
+                           const std::filesystem::path& file, const std::string& provenance) {
     const vehicle::ManoeuvreSummary& s = result.summary;
     std::ofstream out = open_for_writing(file);
     std::string locks, gates;
@@ -115,7 +115,8 @@ void write_vehicle_summary(const VehicleScenario& sc, const vehicle::ManoeuvreRe
                        json_number(s.peak_lateral_acceleration))
         << fmt::format("  \"gates_hit\": [{}],\n", gates)
         << fmt::format("  \"worst_gate_excursion_m\": {},\n", json_number(s.worst_gate_excursion))
-        << fmt::format("  \"gates_passed\": {}\n", s.gates_passed ? "true" : "false") << "}\n";
+        << fmt::format("  \"gates_passed\": {}", s.gates_passed ? "true" : "false")
+        << (provenance.empty() ? std::string() : fmt::format(",\n  \"provenance\": {}", provenance)) << "\n}\n";
     if (!out) throw IoError(fmt::format("{}: write failed", file.string()));
 }
 
@@ -130,7 +131,7 @@ bool plot_vehicle_figures(const std::filesystem::path& run_dir, bool quiet) {
 }
 
 int run_vehicle_scenario(const VehicleScenario& sc, const std::filesystem::path& run_dir,
-                         bool quiet) {
+                         bool quiet, const std::string& provenance) {
     if (!std::filesystem::is_directory(run_dir))
         throw IoError(fmt::format("{}: run directory does not exist", run_dir.string()));
     vehicle::ManoeuvreResult result;
@@ -141,7 +142,7 @@ int run_vehicle_scenario(const VehicleScenario& sc, const std::filesystem::path&
         result = vehicle::run_manoeuvre(sc.truck, sc.manoeuvre, sc.driver);
     }
     write_vehicle_timeseries(result, run_dir / "timeseries.csv", sc.csv_precision);
-    write_vehicle_summary(sc, result, run_dir / "summary.json");
+    write_vehicle_summary(sc, result, run_dir / "summary.json", provenance);
     {
         std::ofstream mjcf = open_for_writing(run_dir / "truck.xml");
         mjcf << (sc.mjcf ? read_text(*sc.mjcf) : vehicle::make_truck_mjcf(sc.truck));
