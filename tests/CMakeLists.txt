@@ -28,18 +28,22 @@ function(cargodyn_test_folder folder label)
                        PROPERTIES LABELS validate_long ${environment})
 endfunction()
 
+# ctest -j runs folders side by side: every folder whose tests run threads gets one thread by
+# default (the oversubscription the README warns about); a test that needs more (the thread
+# independence tests) asks for them with omp_set_num_threads and checks that they ran
 cargodyn_test_folder(unit/core unit cargodyn_core)
 cargodyn_test_folder(unit/particles unit cargodyn_particles)
 cargodyn_test_folder(unit/geometry unit cargodyn_geometry)
-cargodyn_test_folder(unit/dem unit cargodyn_cargo)
+cargodyn_test_folder(unit/dem unit cargodyn_cargo ENVIRONMENT OMP_NUM_THREADS=1)
 cargodyn_test_folder(unit/cargo unit cargodyn_cargo_models ENVIRONMENT OMP_NUM_THREADS=1)
 cargodyn_test_folder(unit/io unit cargodyn_io)
 cargodyn_test_folder(unit/scenario unit cargodyn_scenario)
 cargodyn_test_folder(unit/sph unit cargodyn_sph)
-cargodyn_test_folder(unit/cosim unit cargodyn_cosim cargodyn_cargo_models)
-cargodyn_test_folder(validation/dem validation cargodyn_cargo)
+cargodyn_test_folder(unit/cosim unit cargodyn_cosim cargodyn_cargo_models ENVIRONMENT OMP_NUM_THREADS=1)
+cargodyn_test_folder(validation/dem validation cargodyn_cargo ENVIRONMENT OMP_NUM_THREADS=1)
 # small quasi-2D scenes (at most 1,600 particles): one thread each, as ctest runs them side by side
 cargodyn_test_folder(validation/sph validation cargodyn_cargo cargodyn_io
                      ENVIRONMENT OMP_NUM_THREADS=1)
-cargodyn_test_folder(validation/cosim validation cargodyn_cosim cargodyn_cargo_models cargodyn_vehicle_scenario)
-cargodyn_test_folder(integration integration cargodyn_scenario cargodyn_io)
+cargodyn_test_folder(validation/cosim validation cargodyn_cosim cargodyn_cargo_models cargodyn_vehicle_scenario
+                     ENVIRONMENT OMP_NUM_THREADS=1)
+cargodyn_test_folder(integration integration cargodyn_scenario cargodyn_io ENVIRONMENT OMP_NUM_THREADS=1)

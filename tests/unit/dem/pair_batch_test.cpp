@@ -9,6 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <string>
+
 #include <bit>
 #include <cstdint>
 #include <numbers>
@@ -93,8 +96,12 @@ void check_every_level(int materials) {
     const PairBatch input = random_batch(17 + materials, materials);
     const SimdLevel best = best_simd_level();
     int slipping = 0, levels = 0;
+    std::string skipped;
     for (const SimdLevel level : {SimdLevel::baseline, SimdLevel::avx2, SimdLevel::avx512}) {
-        if (level > best) continue;
+        if (level > best) {
+            skipped += std::string(skipped.empty() ? "" : ", ") + simd_level_name(level);
+            continue;
+        }
         set_simd_level(level);
         ASSERT_EQ(simd_level(), level);
         SCOPED_TRACE(simd_level_name(level));
@@ -119,6 +126,10 @@ void check_every_level(int materials) {
         }
     }
     set_simd_level(best);
+    // say which copies this processor could not run: a pass here covers only the others
+    if (!skipped.empty())
+        std::printf("PairBatch: levels not run on this processor (not supported): %s\n", skipped.c_str());
+    ::testing::Test::RecordProperty("simd_levels_skipped", skipped.empty() ? "none" : skipped);
     EXPECT_GE(levels, 1);
     EXPECT_GT(slipping, levels * 10) << "the batch slips in part";
     EXPECT_LT(slipping, levels * (PairBatch::capacity - 10)) << "and sticks in part";

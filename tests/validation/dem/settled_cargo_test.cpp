@@ -110,6 +110,9 @@ TEST(SettledCargo, ThreadCountChangesNothing) {
     for (std::size_t i = 0; i < one.particles().size(); ++i)
         ASSERT_EQ(one.particles().x[i], two.particles().x[i]) << "particle " << i;
     EXPECT_EQ(one.wrench().force, two.wrench().force);
+    // two threads did run: shares crossed from one thread's block into the other's
+    EXPECT_EQ(one.dem().cross_share_count(), 0u);
+    EXPECT_GT(two.dem().cross_share_count(), 0u) << "the second run used one thread only";
 }
 
 }  // namespace
