@@ -21,17 +21,20 @@ namespace {
 using namespace testing;
 using namespace std::chrono_literals;
 
-/// Bound on how long a fault may take to surface [s]; the timeouts used are 0.3 s.
+/// Bound on how long a fault may take to surface [s]; the timeouts under test are 0.3 s.
 constexpr double fault_bound = 3.0;
 constexpr double h = 1e-3;  // exchange interval [s]
 
-ServerOptions test_options() {
+/// Server timeouts of `seconds`: seconds wherever a timeout is not what is tested, so that a
+/// loaded machine does not time out a test's own threads; 0.3 s in the timeout tests.
+ServerOptions test_options(double seconds = 5.0) {
     ServerOptions o;
-    o.handshake_timeout = 0.3;
-    o.idle_timeout = 0.3;
-    o.frame_timeout = 0.3;
+    o.handshake_timeout = seconds;
+    o.idle_timeout = seconds;
+    o.frame_timeout = seconds;
     return o;
 }
+constexpr double timeout_under_test = 0.3;  // [s]
 
 CargoModelFactory spring_mass() {
     return [] { return std::make_unique<SpringMassCargo>(); };
@@ -100,7 +103,7 @@ TEST(CargoServer, ClientDisconnectBetweenFramesIsLogged) {
 
 TEST(CargoServer, SilentClientTimesOut) {
     Watchdog watchdog;
-    ServerThread server(test_options(), spring_mass());
+    ServerThread server(test_options(timeout_under_test), spring_mass());
     RawClient raw(server.port());
     raw.handshake();
     const std::string message = expect_error_frame(raw, ErrorCode::timeout);
@@ -113,7 +116,7 @@ TEST(CargoServer, SilentClientTimesOut) {
 
 TEST(CargoServer, ClientSilentBeforeHelloTimesOut) {
     Watchdog watchdog;
-    ServerThread server(test_options(), spring_mass());
+    ServerThread server(test_options(timeout_under_test), spring_mass());
     RawClient raw(server.port());
     expect_error_frame(raw, ErrorCode::timeout);
     raw.close();
@@ -122,7 +125,7 @@ TEST(CargoServer, ClientSilentBeforeHelloTimesOut) {
 
 TEST(CargoServer, TruncatedFrameThenSilenceIsTruncatedFrame) {
     Watchdog watchdog;
-    ServerThread server(test_options(), spring_mass());
+    ServerThread server(test_options(timeout_under_test), spring_mass());
     RawClient raw(server.port());
     raw.handshake();
     const auto frame = encode(AdvanceRequest{1, braking_interval(0, h)});
