@@ -45,11 +45,11 @@ void write_exchanges(const std::vector<cosim::ExchangeRecord>& records, const st
     csv.flush();
 }
 
-/// The cargo side of a coupled run: the scenario's cargo model here (particles or their rigid
-/// twin), or the TCP client to `cargodyn serve` for a particle cargo with transport = "tcp".
+/// The cargo side of a coupled run: the scenario's cargo model here (make_cargo_model), or with
+/// transport = "tcp" the client to the `cargodyn serve` that runs it, whatever its kind.
 std::unique_ptr<cargo::CargoModel> open_cargo_side(const scenario::Scenario& s, const scenario::CouplingConfig& coupling,
                                                    io::RunDirectory& dir, bool quiet) {
-    if (coupling.transport == scenario::Transport::tcp && s.cargo.model != scenario::CargoModelKind::rigid) {
+    if (coupling.transport == scenario::Transport::tcp) {
         cosim::ClientOptions o;
         o.host = coupling.host;
         o.port = static_cast<std::uint16_t>(coupling.port);

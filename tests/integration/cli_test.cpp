@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -150,6 +151,51 @@ TEST_F(Cli, CheckValidatesWithoutRunning) {
     const Result r = run_cli("check " + file.string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("ok"), std::string::npos);
+}
+
+// README: a run that blows up keeps its folder as <name>.failed with error.txt, exits non-zero
+// and leaves no <name>. Here it settles, then a push of 2000 m/s^2 drives the spheres through
+// the wall within a few steps (the overlap bound stops it, docs/models/dem.md)
+TEST_F(Cli, ARunThatBlowsUpKeepsItsFolderAsFailed) {
+    const auto file = write("blow.toml", scenario("acceleration = [-3.0, 0.0, 0.0]", "acceleration = [-2000.0, 0.0, 0.0]"));
+    const auto out = dir_ / "out";
+    const Result r = run_cli("run -q -j 1 " + file.string() + " -o " + out.string());
+    EXPECT_EQ(r.exit_code, 4) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    const fs::path failed = out.string() + ".failed";
+    EXPECT_TRUE(fs::exists(failed / "error.txt")) << r.output;
+    EXPECT_TRUE(fs::exists(failed / "settled.ckpt"));
+    EXPECT_NE(testing_support::read_file(failed / "error.txt").find("overlap"), std::string::npos)
+        << testing_support::read_file(failed / "error.txt");
+    EXPECT_NE(r.output.find(failed.string()), std::string::npos) << "names the kept folder: " << r.output;
+}
+
+// A run killed outright (SIGKILL) leaves only its temporary folder, never <name>; the next run
+// with the same -o removes that folder (its process is gone) and writes <name>
+TEST_F(Cli, AKilledRunLeavesNoResultAndTheNextRunClearsItsTemporaryFolder) {
+    const auto file = write("long.toml", scenario("duration = 0.05", "duration = 50.0"));
+    const auto out = dir_ / "out";
+    const std::string command = std::string(CARGODYN_BINARY) + " run -q -j 1 " + file.string() + " -o " +
+                                out.string() + " > /dev/null 2>&1 & echo $!";
+    FILE* pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    long pid = 0;
+    ASSERT_EQ(std::fscanf(pipe, "%ld", &pid), 1);
+    pclose(pipe);
+    const fs::path temporary = out.string() + ".tmp-" + std::to_string(pid);
+    // wait until it is running (its temporary folder holds the settled state)
+    for (int k = 0; k < 600 && !fs::exists(temporary / "settle.json"); ++k) usleep(50000);
+    ASSERT_TRUE(fs::exists(temporary / "settle.json"));
+    ::kill(static_cast<pid_t>(pid), SIGKILL);
+    for (int k = 0; k < 100 && ::kill(static_cast<pid_t>(pid), 0) == 0; ++k) usleep(20000);
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_TRUE(fs::exists(temporary));
+
+    const auto again = write("short.toml", scenario());
+    const Result r = run_cli("run -q -j 1 " + again.string() + " -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out / "summary.json"));
+    EXPECT_FALSE(fs::exists(temporary)) << "the killed run's temporary folder is still there";
 }
 
 // check reads the files a scenario names, as the run will: a scenario that passes check does not

@@ -59,7 +59,6 @@ std::optional<ExchangeRecord> Coupler::advance_interval(vehicle::Truck& truck, v
 }
 
 const ExchangeRecord& Coupler::exchange(vehicle::Truck& truck) {
-    if (!started_) begin(truck);
     const auto clock_start = std::chrono::steady_clock::now();
     const double t = truck.time();
     if (std::abs(t - (interval_start_ + config_.exchange_interval)) > 0.5 * truck.timestep())

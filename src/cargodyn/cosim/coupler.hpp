@@ -68,9 +68,6 @@ public:
     /// rigid cargo's (its weight), so that the truck is loaded from the start. begin() sets it
     /// again; call this before the truck's steady run (vehicle::Manoeuvre) as well.
     void hold_initial_wrench(vehicle::Truck& truck) const;
-    /// The exchange alone, for a master that steps the truck itself: the truck must stand at the
-    /// end of the current interval. The first call (and advance_interval's) starts the clock.
-    const ExchangeRecord& exchange(vehicle::Truck& truck);
 
     /// Saved between vehicle steps; restore_state() also restores the cargo model. The records
     /// are output, not state: restoring leaves them as they are.
@@ -85,6 +82,8 @@ public:
 private:
     /// The first interval starts at the truck's time; checks that H is a whole number of steps.
     void begin(vehicle::Truck& truck);
+    /// The exchange at the end of the current interval, where the truck must stand.
+    const ExchangeRecord& exchange(vehicle::Truck& truck);
 
     cargo::CargoModel& cargo_;
     CouplerConfig config_;

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <cerrno>
+#include <csignal>
 #include <unistd.h>
 
 namespace cargodyn::io {
@@ -45,6 +47,7 @@ RunDirectory::RunDirectory(fs::path target, bool overwrite)
             fmt::format("{}: the run directory already exists (choose another one, or "
                         "ask to overwrite it)",
                         target_.string()));
+    remove_abandoned_temporaries();
     if (fs::exists(temporary_, ec))
         throw IoError(
             fmt::format("{}: the temporary run directory already exists (left by "
@@ -60,6 +63,24 @@ RunDirectory::RunDirectory(fs::path target, bool overwrite)
     if (!fs::create_directory(temporary_, ec) || ec)
         throw IoError(fmt::format("{}: cannot create the temporary run directory: {}",
                                   temporary_.string(), ec ? ec.message() : "it exists"));
+}
+
+void RunDirectory::remove_abandoned_temporaries() const {
+    // "<target>.tmp-<pid>" of a run that was killed (SIGKILL, power loss): its process is gone,
+    // so nothing will commit it; a live process's folder is another run's and is left alone
+    const fs::path folder = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+    const std::string prefix = target_.filename().string() + ".tmp-";
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(prefix, 0) != 0) continue;
+        const std::string digits = name.substr(prefix.size());
+        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        const long pid = std::stol(digits);
+        if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+        std::error_code remove_ec;
+        fs::remove_all(entry.path(), remove_ec);
+    }
 }
 
 RunDirectory::~RunDirectory() {

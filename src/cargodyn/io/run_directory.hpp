@@ -19,8 +19,10 @@ namespace cargodyn::io {
 /// but is not portable.
 class RunDirectory {
   public:
-    /// Create the temporary folder (and the target's parent folders). Throws IoError when the
-    /// target exists and `overwrite` is false, or when the temporary folder cannot be created.
+    /// Create the temporary folder (and the target's parent folders), first removing the
+    /// temporary folders of the same target whose process is gone (a run killed outright leaves
+    /// its `<target>.tmp-<pid>`). Throws IoError when the target exists and `overwrite` is
+    /// false, or when the temporary folder cannot be created.
     explicit RunDirectory(std::filesystem::path target, bool overwrite = false);
     /// Removes the temporary folder and everything in it unless commit() succeeded.
     ~RunDirectory();
@@ -43,6 +45,8 @@ class RunDirectory {
     const std::filesystem::path& temporary() const { return temporary_; }
 
   private:
+    void remove_abandoned_temporaries() const;
+
     std::filesystem::path target_;
     std::filesystem::path temporary_;
     bool overwrite_;
