@@ -61,6 +61,7 @@ exchange_interval = 0.001
 frames_per_second = 10.0
 samples_per_second = 200.0
 figures = false
+csv_precision = 17  # every bit: the TCP run is compared with the in-process one as text
 )");
     }
 };
