@@ -88,7 +88,7 @@ target_include_directories(cargodyn_cosim PUBLIC ${ASIO_INCLUDE_DIR})
 cargodyn_library(cargodyn_io io EXCLUDE ${io_base_files} DEPS cargodyn_io_base cargodyn_cargo)
 cargodyn_library(cargodyn_cargo_models cargo FILES ${cargo_model_files} DEPS cargodyn_cargo cargodyn_io)
 cargodyn_library(cargodyn_scenario scenario EXCLUDE ${toml_files} "vehicle_.*"
-  DEPS cargodyn_toml cargodyn_cargo)
+  DEPS cargodyn_toml cargodyn_cargo cargodyn_vehicle_scenario)
 
 add_executable(cargodyn ${PROJECT_SOURCE_DIR}/apps/cargodyn/main.cpp)
 file(GLOB app_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/cargodyn/*.cpp)

@@ -136,7 +136,7 @@ RunReport run_prescribed_motion(const scenario::Scenario& s, cargo::CargoModel& 
     io::CsvWriter csv(dir.path("timeseries.csv"), timeseries_columns(cargo), s.output.csv_precision);
 
     const double duration = s.run.duration;
-    const double sample = 1.0 / s.output.samples_per_second;
+    const double sample = 1.0 / scenario::samples_per_second(s.output, false);
     const auto samples = static_cast<long>(std::ceil(duration / sample - 1e-9));
     FrameClock frames(dir, s.output.frames_per_second);
     frames.maybe_write(cargo);

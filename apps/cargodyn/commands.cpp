@@ -68,10 +68,6 @@ int check(const std::filesystem::path& file, const CommonOptions& options) {
                                         "it is used as it is\n",
                                         s.cargo.checkpoint->string(), differences);
     }
-    if (s.has_vehicle) {
-        (void)scenario::load_vehicle_scenario(file);
-        (void)scenario::load_coupling(file);
-    }
     fmt::print("{}: ok\n{}{}\n", file.string(), warnings, scenario::describe(s));
     return 0;
 }
@@ -92,9 +88,8 @@ int run(const std::filesystem::path& file, const std::filesystem::path& out,
         const CommonOptions& options) {
     const auto s = load(file, options);
     if (s.has_vehicle && !s.has_cargo) {  // the truck alone, with its rigid cargo
-        const auto vehicle = scenario::load_vehicle_scenario(file);
         in_run_directory(out, [&](io::RunDirectory& dir) {
-            scenario::run_vehicle_scenario(vehicle, dir.temporary(), options.quiet, provenance_json(s.run.threads));
+            scenario::run_vehicle_scenario(*s.vehicle, dir.temporary(), options.quiet, provenance_json(s.run.threads));
         });
         if (!options.quiet) fmt::print("results in {}\n", out.string());
         return 0;

@@ -98,8 +98,8 @@ void write_cosim_json(const CoupledReport& report, const cargo::CargoProperties&
 
 CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bool quiet) {
     const auto start = std::chrono::steady_clock::now();
-    auto vehicle = scenario::load_vehicle_scenario(s.file);
-    const auto coupling = scenario::load_coupling(s.file);
+    auto vehicle = *s.vehicle;  // a copy: it will carry the cargo's rigid twin
+    const auto& coupling = *s.coupling;
     const auto cargo = open_cargo_side(s, coupling, dir, quiet);
 
     // the vehicle carries the settled cargo's rigid twin: same mass, centre and inertia
@@ -151,7 +151,7 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
 }
 
 void serve_cargo(const scenario::Scenario& s, const ServeOptions& options) {
-    const auto coupling = scenario::load_coupling(s.file);
+    const auto coupling = s.coupling.value_or(scenario::CouplingConfig{});
     const auto settled = make_cargo_model(s, make_settled_cargo(s, options.quiet));
     cosim::ServerOptions o;
     o.address = options.address;

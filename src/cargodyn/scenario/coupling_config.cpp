@@ -4,8 +4,7 @@
 
 namespace cargodyn::scenario {
 
-CouplingConfig load_coupling(const std::filesystem::path& file) {
-    const toml::table top = parse_toml_file(file);
+CouplingConfig read_coupling(const toml::table& top, const std::filesystem::path& file) {
     CouplingConfig c;
     const toml::node* node = top.get("coupling");
     if (!node) return c;

@@ -1,6 +1,8 @@
 // The [coupling] table of a coupled run: exchange interval and transport (in process or TCP).
 #pragma once
 
+#include "cargodyn/scenario/table_reader.hpp"
+
 #include <filesystem>
 #include <string>
 
@@ -18,7 +20,8 @@ struct CouplingConfig {
     bool rigid_split = true;          ///< vehicle carries the rigid equivalent (docs/cosim.md)
 };
 
-/// Read [coupling] (all keys optional) from a scenario file; absent table gives the defaults.
-CouplingConfig load_coupling(const std::filesystem::path& scenario_file);
+/// Read [coupling] (all keys optional) from the parsed scenario `root` of `file`; an absent table
+/// gives the defaults.
+CouplingConfig read_coupling(const toml::table& root, const std::filesystem::path& file);
 
 }  // namespace cargodyn::scenario

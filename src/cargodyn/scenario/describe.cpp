@@ -167,7 +167,7 @@ std::string describe(const Scenario& s) {
         out += fmt::format("vehicle   coupled run, tables{} (read by the vehicle code)\n", tables);
     }
     out += fmt::format("output    {} frames/s, {} samples/s, csv precision {}, figures {}\n",
-                       s.output.frames_per_second, s.output.samples_per_second,
+                       s.output.frames_per_second, samples_per_second(s.output, s.has_vehicle),
                        s.output.csv_precision, s.output.figures ? "yes" : "no");
     return out;
 }

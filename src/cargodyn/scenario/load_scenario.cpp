@@ -368,17 +368,6 @@ MotionConfig read_motion(TableReader r) {
     return m;
 }
 
-OutputConfig read_output(TableReader r) {
-    OutputConfig o;
-    o.frames_per_second =
-        r.number("frames_per_second", o.frames_per_second, Range::non_negative("1/s"));
-    o.samples_per_second =
-        r.number("samples_per_second", o.samples_per_second, Range::positive("1/s"));
-    o.figures = r.boolean("figures", o.figures);
-    o.csv_precision = static_cast<int>(r.integer("csv_precision", o.csv_precision, 3, 17));
-    r.finish();
-    return o;
-}
 
 /// Every top-level key must be a known table; the error lists them.
 void check_top_level(const toml::table& root, const std::filesystem::path& file) {
@@ -446,6 +435,11 @@ Scenario load_scenario(const std::filesystem::path& file) {
                         "the tank motion; a coupled run has [vehicle] instead)",
                         file.string()));
     if (motion) s.motion = read_motion(*motion);
+
+    // the vehicle side, from the same parsed file: truck, manoeuvre, driver, coupling
+    if (s.has_vehicle) s.vehicle = read_vehicle_scenario(root, file, s.output);
+    // a served cargo may have [coupling] (interval, token) without a vehicle of its own
+    if (s.has_vehicle || top.has("coupling")) s.coupling = read_coupling(root, file);
     return s;
 }
 

@@ -1,8 +1,13 @@
-// The scenario as plain structs: what scenario::load_scenario fills from a TOML file.
-// Tables follow shared/design/architecture.md: [run] [tank] [cargo] [cargo.granular]
-// [cargo.liquid] [settling] [motion] [output]. All values SI; the TOML layer converts anything
+// The scenario as plain structs: what scenario::load_scenario fills from a TOML file, once, for
+// every run path. Tables follow shared/design/architecture.md: [run] [tank] [cargo]
+// [cargo.granular] [cargo.liquid] [settling] [motion] [output], and for a run with a truck
+// [vehicle] [manoeuvre] [driver] [coupling]. All values SI; the TOML layer converts anything
 // else.
 #pragma once
+
+#include "cargodyn/scenario/coupling_config.hpp"
+#include "cargodyn/scenario/output_config.hpp"
+#include "cargodyn/scenario/vehicle_tables.hpp"
 
 #include <cstdint>
 #include <array>
@@ -112,13 +117,6 @@ struct MotionConfig {
     std::filesystem::path table;       ///< CSV: t,x,y,z,roll,pitch,yaw
 };
 
-struct OutputConfig {
-    double frames_per_second = 20.0;   ///< VTK particle frames; 0 = none
-    double samples_per_second = 1000.0;  ///< timeseries.csv rows
-    bool figures = true;               ///< PNG figures at the end of the run
-    int csv_precision = 10;            ///< significant digits
-};
-
 struct Scenario {
     std::filesystem::path file;   ///< the scenario file itself
     RunConfig run;
@@ -133,9 +131,15 @@ struct Scenario {
     /// False only for a vehicle run without [tank] and [cargo], whose load is part of the
     /// vehicle model (rigid cargo); `tank`, `cargo` and `settling` then hold defaults only.
     bool has_cargo = true;
-    /// Top-level tables present in the file and left unread for the vehicle and co-simulation
-    /// code, in file order ("vehicle", "manoeuvre", "driver", "coupling").
+    /// The vehicle-side tables present in the file, in file order ("vehicle", "manoeuvre",
+    /// "driver", "coupling").
     std::vector<std::string> vehicle_tables;
+    /// A coupled or truck-alone run ([vehicle] + [manoeuvre], and [driver]): the truck, the
+    /// manoeuvre and the driver, read from the same file by the vehicle side's reader.
+    std::optional<VehicleScenario> vehicle;
+    /// [coupling]: with a vehicle always (its defaults when the table is absent), else when the
+    /// file has the table (a cargo served over TCP).
+    std::optional<CouplingConfig> coupling;
 };
 
 }  // namespace cargodyn::scenario

@@ -156,23 +156,28 @@ bool is_vehicle_scenario(const std::filesystem::path& scenario_file) {
 
 VehicleScenario load_vehicle_scenario(const std::filesystem::path& file) {
     const toml::table root = parse_toml_file(file);
+    TableReader top(root, file, "");
+    const auto output = top.table("output");
+    return read_vehicle_scenario(root, file, output ? read_output(*output) : OutputConfig{});
+}
+
+VehicleScenario read_vehicle_scenario(const toml::table& root, const std::filesystem::path& file,
+                                      const OutputConfig& output) {
     VehicleScenario s;
     s.file = file;
     TableReader top(root, file, "");
     if (!top.has("vehicle")) top.fail("vehicle", "a table [vehicle] with file = \"...\"", "nothing");
     if (!top.has("manoeuvre")) top.fail("manoeuvre", "a table [manoeuvre] with kind = \"...\"", "nothing");
 
-    // [run] and [output]: only the keys the vehicle run uses (scenario::load owns the tables)
+    // [run]: only the keys the vehicle run uses (scenario::load_scenario reads the whole table)
     double duration = s.manoeuvre.time_limit;
     if (auto run = top.table("run")) {
         s.name = run->string("name", s.name);
         duration = run->number("duration", duration, Range::positive("s"));
     }
-    if (auto output = top.table("output")) {
-        s.figures = output->boolean("figures", s.figures);
-        s.csv_precision = static_cast<int>(output->integer("csv_precision", s.csv_precision, 3, 17));
-        s.manoeuvre.sample_rate = output->number("samples_per_second", s.manoeuvre.sample_rate, Range{0.0, 1e5, true, false, "1/s"});
-    }
+    s.figures = output.figures;
+    s.csv_precision = output.csv_precision;
+    s.manoeuvre.sample_rate = samples_per_second(output, true);
 
     // [vehicle]: the vehicle file, optionally a user MJCF and the equivalent rigid cargo
     TableReader v = *top.table("vehicle");

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "cargodyn/scenario/output_config.hpp"
 #include "cargodyn/vehicle/manoeuvre.hpp"
 #include "cargodyn/vehicle/pid_driver.hpp"
 #include "cargodyn/vehicle/truck_parameters.hpp"
@@ -25,15 +26,21 @@ struct VehicleScenario {
     vehicle::ManoeuvreConfig manoeuvre;
     vehicle::DriverParameters driver;
     bool figures = true;                         ///< [output] figures
-    int csv_precision = 8;                       ///< [output] csv_precision
+    int csv_precision = 10;                      ///< [output] csv_precision
 };
 
 /// True when the scenario file has both [vehicle] and [manoeuvre] tables.
 bool is_vehicle_scenario(const std::filesystem::path& scenario_file);
 
-/// Read the [vehicle], [manoeuvre] and [driver] tables (and the vehicle file they name). Other
-/// tables ([run], [output], cargo tables) are left to scenario::load; only run.name,
-/// run.duration, output.figures and output.csv_precision are read here when present.
+/// Read the [vehicle], [manoeuvre] and [driver] tables of the parsed scenario `root` of `file`
+/// (and the vehicle file they name); run.name and run.duration are read here when present, the
+/// figures, CSV precision and sample rate come from `output` ([output], read once for every run).
+/// scenario::load_scenario calls this; the other tables are its own.
+VehicleScenario read_vehicle_scenario(const toml::table& root, const std::filesystem::path& file,
+                                      const OutputConfig& output);
+
+/// Parse `scenario_file` and read its vehicle side and [output] (the truck-alone tools and
+/// tests, which build without the cargo side).
 VehicleScenario load_vehicle_scenario(const std::filesystem::path& scenario_file);
 
 }  // namespace cargodyn::scenario

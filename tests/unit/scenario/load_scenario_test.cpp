@@ -234,24 +234,43 @@ TEST_F(ScenarioFiles, MissingMotionIsRejectedWithoutVehicle) {
     EXPECT_TRUE(mentions(m, "missing table [motion]"));
 }
 
-TEST_F(ScenarioFiles, VehicleTablesAreLeftToTheVehicleCode) {
-    const std::filesystem::path file =
-        write("coupled.toml", edited("[motion]\nkind = \"rest\"\n",
-                                     "[vehicle]\nfile = \"truck.toml\"\n\n[manoeuvre]\nkind = "
-                                     "\"braking\"\n"));
+// one file, read once: the vehicle side's tables come back in the same Scenario
+TEST_F(ScenarioFiles, VehicleTablesAreReadFromTheSameFile) {
+    const std::string vehicle = "[vehicle]\nfile = \"" CARGODYN_SOURCE_DIR "/models/truck_18t.toml\"\n\n[manoeuvre]\n"
+                                "kind = \"braking\"\nentry_speed_kmh = 60.0\nload_case = 2\n";
+    const std::filesystem::path file = write("coupled.toml", edited("[motion]\nkind = \"rest\"\n", vehicle));
     const Scenario s = load_scenario(file);
     EXPECT_TRUE(s.has_vehicle);
     EXPECT_FALSE(s.motion);
     EXPECT_EQ(s.vehicle_tables, (std::vector<std::string>{"vehicle", "manoeuvre"}));
+    ASSERT_TRUE(s.vehicle);
+    EXPECT_EQ(s.vehicle->manoeuvre.kind, vehicle::ManoeuvreKind::braking);
+    EXPECT_NEAR(s.vehicle->manoeuvre.entry_speed, 60.0 / 3.6, 1e-12);
+    EXPECT_EQ(s.vehicle->manoeuvre.brake_torque, vehicle::brake_load_case(2));
+    // [output] is read once for every run: the vehicle side has the same precision and a
+    // vehicle run's own default sample rate
+    EXPECT_EQ(s.vehicle->csv_precision, s.output.csv_precision);
+    EXPECT_DOUBLE_EQ(s.vehicle->manoeuvre.sample_rate, 500.0);
+    ASSERT_TRUE(s.coupling);
+    EXPECT_DOUBLE_EQ(s.coupling->exchange_interval, 1e-3);
 }
 
 TEST_F(ScenarioFiles, VehicleRunMayCarryItsLoadInTheVehicleModel) {
-    const std::filesystem::path file =
-        write("rigid.toml", "[run]\nduration = 5.0\n\n[vehicle]\nfile = \"truck.toml\"\n");
+    const std::filesystem::path file = write(
+        "rigid.toml", "[run]\nduration = 5.0\n\n[vehicle]\nfile = \"" CARGODYN_SOURCE_DIR
+                      "/models/truck_18t.toml\"\n\n[manoeuvre]\nkind = \"straight\"\nentry_speed = 10.0\n");
     const Scenario s = load_scenario(file);
     EXPECT_TRUE(s.has_vehicle);
     EXPECT_FALSE(s.has_cargo);
-    EXPECT_EQ(s.vehicle_tables, std::vector<std::string>{"vehicle"});
+    EXPECT_EQ(s.vehicle_tables, (std::vector<std::string>{"vehicle", "manoeuvre"}));
+    ASSERT_TRUE(s.vehicle);
+    EXPECT_DOUBLE_EQ(s.vehicle->manoeuvre.time_limit, 5.0);
+}
+
+TEST_F(ScenarioFiles, AVehicleWithoutAManoeuvreFailsWhenLoaded) {
+    const std::string m = error_for("[run]\nduration = 5.0\n\n[vehicle]\nfile = \"" CARGODYN_SOURCE_DIR
+                                    "/models/truck_18t.toml\"\n");
+    EXPECT_TRUE(mentions(m, "manoeuvre")) << m;
 }
 
 TEST_F(ScenarioFiles, TankWithoutCargoIsRejectedInAVehicleRun) {
