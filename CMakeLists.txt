@@ -90,6 +90,9 @@ cargodyn_library(cargodyn_cargo_models cargo FILES ${cargo_model_files} DEPS car
 cargodyn_library(cargodyn_scenario scenario EXCLUDE ${toml_files} "vehicle_.*"
   DEPS cargodyn_toml cargodyn_cargo cargodyn_vehicle_scenario)
 
+# from a scenario to its runnable cargo (settled state, cache, cargo model): every entry point's
+cargodyn_library(cargodyn_setup setup DEPS cargodyn_scenario cargodyn_cargo_models)
+
 add_executable(cargodyn ${PROJECT_SOURCE_DIR}/apps/cargodyn/main.cpp)
 file(GLOB app_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/cargodyn/*.cpp)
 # the version and the commit the program is built from, refreshed at every build
@@ -101,7 +104,7 @@ add_custom_target(cargodyn_version
 target_sources(cargodyn PRIVATE ${app_sources} ${version_source})
 target_include_directories(cargodyn PRIVATE ${PROJECT_SOURCE_DIR}/apps/cargodyn)
 add_dependencies(cargodyn cargodyn_version)
-target_link_libraries(cargodyn PRIVATE cargodyn_scenario cargodyn_cargo_models CLI11::CLI11)
+target_link_libraries(cargodyn PRIVATE cargodyn_setup CLI11::CLI11)
 target_compile_definitions(cargodyn PRIVATE
   CARGODYN_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 

@@ -119,9 +119,9 @@ void FrameClock::maybe_write(const cargo::CargoModel& cargo) {
     ++count_;
 }
 
-void write_settled_state(const scenario::Scenario& s, const SettledCargo& settled, io::RunDirectory& dir) {
+void write_settled_state(const scenario::Scenario& s, const setup::SettledCargo& settled, io::RunDirectory& dir) {
     const auto& cargo = *settled.model;
-    const std::string key = fingerprint(s);
+    const std::string key = setup::fingerprint(s);
     cargo.write_checkpoint(dir.path("settled.ckpt"), key);
     if (const auto* tank = cargo.tank()) io::write_mesh_vtp(dir.path("tank.vtp"), tank->vertices, tank->triangles);
     io::JsonValue o = io::JsonValue::object();
@@ -131,7 +131,7 @@ void write_settled_state(const scenario::Scenario& s, const SettledCargo& settle
 
 RunReport run_prescribed_motion(const scenario::Scenario& s, cargo::CargoModel& cargo,
                                 const cargo::SettlingFacts& facts, io::RunDirectory& dir, bool quiet) {
-    const auto motion_model = make_motion(*s.motion);
+    const auto motion_model = setup::make_motion(*s.motion);
     const cargo::MotionFunction motion = [&](double t) { return motion_model->at(t); };
     io::CsvWriter csv(dir.path("timeseries.csv"), timeseries_columns(cargo), s.output.csv_precision);
 
@@ -182,7 +182,7 @@ RunReport run_prescribed_motion(const scenario::Scenario& s, cargo::CargoModel& 
     report.steps = cargo.steps_taken() - steps_before;
     const double particle_steps = static_cast<double>(report.steps) * static_cast<double>(cargo.properties().particles);
     report.microseconds_per_particle_step = particle_steps > 0 ? report.wall_seconds / particle_steps * 1e6 : 0.0;
-    cargo.write_checkpoint(dir.path("final.ckpt"), fingerprint(s));
+    cargo.write_checkpoint(dir.path("final.ckpt"), setup::fingerprint(s));
 
     write_summary(s, facts, cargo, report, forces, peaks, dir.path("summary.json"));
     return report;

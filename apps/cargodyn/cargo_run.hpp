@@ -5,7 +5,7 @@
 // offers its own columns, summary fields, frames and checkpoint.
 #pragma once
 
-#include "cargo_setup.hpp"
+#include "cargodyn/setup/cargo_setup.hpp"
 #include "cargodyn/io/run_directory.hpp"
 #include "cargodyn/io/vtk_writer.hpp"
 
@@ -27,7 +27,7 @@ RunReport run_prescribed_motion(const scenario::Scenario& s, cargo::CargoModel& 
                                 const cargo::SettlingFacts& facts, io::RunDirectory& dir, bool quiet);
 
 /// Write the settled state and its description into `dir`: settled.ckpt, tank.vtp, settle.json.
-void write_settled_state(const scenario::Scenario& s, const SettledCargo& settled, io::RunDirectory& dir);
+void write_settled_state(const scenario::Scenario& s, const setup::SettledCargo& settled, io::RunDirectory& dir);
 
 /// The frames of a run: SERIES/STEM_NNNNN.vtp in the run directory, each series listed in its
 /// SERIES.pvd (written from the first frame on).

@@ -1,6 +1,6 @@
 // The subcommands: check, settle, run, serve, compare, report.
 #include "cargo_run.hpp"
-#include "cargo_setup.hpp"
+#include "cargodyn/setup/cargo_setup.hpp"
 #include "coupled_run.hpp"
 #include "commands.hpp"
 #include "provenance.hpp"
@@ -59,11 +59,11 @@ int check(const std::filesystem::path& file, const CommonOptions& options) {
     const auto s = load(file, options);
     std::string warnings;
     if (s.has_cargo) {
-        make_tank(s);  // the mesh must be closed and oriented
-        (void)time_step(s);
-        if (s.motion) (void)make_motion(*s.motion);  // a table: read and checked row by row
+        setup::make_tank(s);  // the mesh must be closed and oriented
+        (void)setup::time_step(s);
+        if (s.motion) (void)setup::make_motion(*s.motion);  // a table: read and checked row by row
         if (s.cargo.checkpoint)
-            if (const auto differences = check_checkpoint(s); !differences.empty())
+            if (const auto differences = setup::check_checkpoint(s); !differences.empty())
                 warnings += fmt::format("warning: [cargo] checkpoint {} was settled from other inputs ({}); "
                                         "it is used as it is\n",
                                         s.cargo.checkpoint->string(), differences);
@@ -77,7 +77,7 @@ int settle(const std::filesystem::path& file, const std::filesystem::path& out,
     const auto s = load(file, options);
     require_cargo_run(s);
     in_run_directory(out, [&](io::RunDirectory& dir) {
-        auto settled = make_settled_cargo(s, options.quiet);
+        auto settled = setup::make_settled_cargo(s, options.quiet);
         write_settled_state(s, settled, dir);
     });
     if (!options.quiet) fmt::print("settled state written to {}/settled.ckpt\n", out.string());
@@ -105,10 +105,10 @@ int run(const std::filesystem::path& file, const std::filesystem::path& out,
     }
     RunReport report;
     in_run_directory(out, [&](io::RunDirectory& dir) {
-        auto settled = make_settled_cargo(s, options.quiet);
+        auto settled = setup::make_settled_cargo(s, options.quiet);
         write_settled_state(s, settled, dir);
         const auto facts = settled.facts;
-        const auto cargo = make_cargo_model(s, std::move(settled));
+        const auto cargo = setup::make_cargo_model(s, std::move(settled));
         report = run_prescribed_motion(s, *cargo, facts, dir, options.quiet);
         if (s.output.figures && !draw_figures(dir.temporary(), options.quiet))
             fmt::print(stderr, "cargodyn: warning: the figures could not be drawn (see "

@@ -59,9 +59,9 @@ std::unique_ptr<cargo::CargoModel> open_cargo_side(const scenario::Scenario& s, 
         if (!quiet) fmt::print("connecting to the cargo server at {}:{}\n", o.host, o.port);
         return std::make_unique<cosim::TcpCargoClient>(o);
     }
-    auto settled = make_settled_cargo(s, quiet);
+    auto settled = setup::make_settled_cargo(s, quiet);
     write_settled_state(s, settled, dir);
-    return make_cargo_model(s, std::move(settled));
+    return setup::make_cargo_model(s, std::move(settled));
 }
 
 const char* model_name(scenario::CargoModelKind kind) {
@@ -152,7 +152,7 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
 
 void serve_cargo(const scenario::Scenario& s, const ServeOptions& options) {
     const auto coupling = s.coupling.value_or(scenario::CouplingConfig{});
-    const auto settled = make_cargo_model(s, make_settled_cargo(s, options.quiet));
+    const auto settled = setup::make_cargo_model(s, setup::make_settled_cargo(s, options.quiet));
     cosim::ServerOptions o;
     o.address = options.address;
     o.port = static_cast<std::uint16_t>(options.port);

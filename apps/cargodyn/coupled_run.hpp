@@ -2,7 +2,7 @@
 // coupler, or the truck carrying the cargo's equivalent rigid body (cargo model "rigid").
 #pragma once
 
-#include "cargo_setup.hpp"
+#include "cargodyn/setup/cargo_setup.hpp"
 #include "cargodyn/io/run_directory.hpp"
 
 #include <cstdint>

@@ -1,7 +1,7 @@
 // The one interface every cargo implements: granular (DEM), liquid (SPH), rigid, and the reduced
 // models to come. The prescribed-motion run, the co-simulation coupler, the TCP server (and an
-// FMU) drive a cargo only through it; `apps/cargodyn/cargo_setup.hpp` (make_cargo_model) is the one
-// place that asks which kind a scenario's cargo is.
+// FMU) drive a cargo only through it; `setup/cargo_setup.hpp` (make_cargo_model) is the one place
+// that asks which kind a scenario's cargo is.
 //
 // Two halves: the exchange (advance under a tank motion and return the mean wrench, save and
 // restore the whole state, mass properties), which is what a co-simulation master needs; and

@@ -1,4 +1,4 @@
-#include "cargo_setup.hpp"
+#include "cargodyn/setup/cargo_setup.hpp"
 
 #include "cargodyn/cargo/granular_cargo_model.hpp"
 #include "cargodyn/cargo/liquid_cargo_model.hpp"
@@ -17,7 +17,7 @@
 #include <optional>
 #include <sstream>
 
-namespace cargodyn::app {
+namespace cargodyn::setup {
 
 using scenario::Scenario;
 
@@ -337,4 +337,4 @@ std::unique_ptr<cargo::CargoModel> make_cargo_model(const Scenario& s, SettledCa
     return std::make_unique<cargo::RigidCargoModel>(settled.model->properties(), *settled.model->tank());
 }
 
-}  // namespace cargodyn::app
+}  // namespace cargodyn::setup

@@ -1,6 +1,7 @@
-// From scenario structs to the objects the cargo side runs with: tank mesh, DEM configuration,
-// fill, time step, prescribed motion, and the cargo model itself. The glue between scenario/ and
-// cargo/.
+// From a scenario to the objects a run drives: tank mesh, DEM and SPH configuration, fill, time
+// step, prescribed motion, the settled state (checkpoint, cache, or fill and settle) and the cargo
+// model itself. The glue between scenario/ and cargo/, in a library so that every entry point
+// (the command-line program, a co-simulation FMU, a Python module) builds a cargo the same way.
 #pragma once
 
 #include "cargodyn/cargo/cargo_model.hpp"
@@ -13,7 +14,7 @@
 #include <memory>
 #include <string>
 
-namespace cargodyn::app {
+namespace cargodyn::setup {
 
 /// The tank mesh in the tank frame: the reference point (centre of gravity) is the origin.
 geometry::TriangleMesh make_tank(const scenario::Scenario& s);
@@ -54,4 +55,4 @@ SettledCargo make_settled_cargo(const scenario::Scenario& s, bool quiet);
 /// that asks which kind a cargo is.
 std::unique_ptr<cargo::CargoModel> make_cargo_model(const scenario::Scenario& s, SettledCargo settled);
 
-}  // namespace cargodyn::app
+}  // namespace cargodyn::setup
