@@ -63,9 +63,12 @@ private:
     bool primed_ = false;
 };
 
-/// Settle at rest under gravity with boosted damping until the kinetic energy stops changing
-/// (the criterion of the granular settle()), then reset the clock to zero; the next advance()
-/// without damping re-evaluates the rates undamped.
+/// Settle at rest under gravity with boosted damping until the kinetic energy stops changing,
+/// then reset the clock to zero; the next advance() without damping re-evaluates the rates
+/// undamped. The test is on single samples: it stops at the first sample after min_time whose
+/// normalised rate |dE/dt| / (m g H) is below the threshold. (The granular settle() is stricter:
+/// the rate must stay below it over a whole window and the energy itself be small, because a
+/// single sample passes at every maximum of a bed's kinetic energy.)
 SettlingResult settle(LiquidCargo& cargo, const SettlingParams& params,
                       const std::function<void(double)>& on_sample = {});
 
