@@ -8,6 +8,7 @@
 
 #include "cargodyn/scenario/vehicle_tables.hpp"
 #include "cargodyn/vehicle/manoeuvre.hpp"
+#include "cargodyn/vehicle/similarity_tyre.hpp"
 
 namespace cargodyn::vehicle {
 namespace {
@@ -132,6 +133,40 @@ TEST(StraightBraking, TorqueBeyondFrictionLimitLocksWheelsWithoutChatter) {
     // sliding on all wheels: the deceleration is bounded by mu g
     EXPECT_LT(r.summary.mean_deceleration, 0.3 * p.gravity);
     EXPECT_GT(r.summary.mean_deceleration, 0.2 * p.gravity);
+
+    // Reference: with every wheel locked (slip ratio -1) each tyre slides with the similarity
+    // tyre's sliding force F_s = F_z s(mu) (the model is linear in F_z at full slip: the
+    // similarity scaling divides the load out of the equivalent slip), and the locked wheels add
+    // no inertia, so m a = sum_i F_z,i s_i(mu), with the axle loads as they are while sliding.
+    // Tolerance: 1 % (measured 0.02 %): room for the tyres' relaxation lag, sigma / V < 0.1 s of a
+    // 1.5 s window, but not for a rolling resistance (f_r = 0.006 is 2.5 % of s = 0.238) or a
+    // wheel inertia that a locked wheel must not have.
+    double last_lock = 0.0;
+    for (const auto& t : r.summary.first_lock_time) last_lock = std::max(last_lock, *t);
+    const SimilarityTyre front(p.front_axle.tyre.similarity), rear(p.rear_axle.tyre.similarity);
+    const double fz = 1e4;  // any load: the sliding force per unit load does not depend on it
+    const double s_front = std::abs(front.steady_forces(-1.0, 0.0, fz, m.road_friction).longitudinal) / fz;
+    const double s_rear = std::abs(rear.steady_forces(-1.0, 0.0, fz, m.road_friction).longitudinal) / fz;
+    const Sample* first = nullptr;
+    const Sample* last = nullptr;
+    double predicted = 0.0;
+    int n = 0;
+    for (const Sample& s : r.samples) {
+        if (s.time < last_lock + 0.3 || s.speed < 4.0) continue;
+        if (!first) first = &s;
+        last = &s;
+        predicted += ((s.wheels[0].normal_force + s.wheels[1].normal_force) * s_front +
+                      (s.wheels[2].normal_force + s.wheels[3].normal_force) * s_rear) /
+                     total_mass(p);
+        ++n;
+    }
+    ASSERT_GT(n, 20) << "sliding phase too short";
+    predicted /= n;
+    const double sliding = (first->speed - last->speed) / (last->time - first->time);
+    std::printf("measured: sliding deceleration %.4f m/s^2, sum F_z s(mu) / m %.4f m/s^2 (ratio %.4f; "
+                "s = %.4f front, %.4f rear)\n",
+                sliding, predicted, sliding / predicted, s_front, s_rear);
+    EXPECT_NEAR(sliding / predicted, 1.0, 0.01);
 }
 
 }  // namespace
