@@ -73,19 +73,6 @@ class StageTimer {
     std::chrono::steady_clock::time_point start_;
 };
 
-/// Adds the seconds of one thread's share of a parallel loop to its slot (DemStep::rebalance).
-class BusyTimer {
-  public:
-    explicit BusyTimer(std::vector<double>& busy)
-        : slot_(busy[omp_get_thread_num()]), start_(std::chrono::steady_clock::now()) {}
-    ~BusyTimer() {
-        slot_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-
-  private:
-    double& slot_;
-    std::chrono::steady_clock::time_point start_;
-};
 
 }  // namespace
 
@@ -225,7 +212,7 @@ bool DemStep::kick_drift_and_test(ParticleSet& set, double dt) {
     {
         const auto [first, last] =
             block_of(Loop::kick_drift, omp_get_thread_num(), omp_get_num_threads(), n);
-        const BusyTimer busy(balance(Loop::kick_drift).busy_seconds);
+        const WorkPartition::BusyTimer busy(partition(Loop::kick_drift));
         for (std::size_t i = first; i < last; ++i) {
             set.v[i] += (0.5 * dt / set.mass[i]) * set.force[i];
             set.omega[i] += (0.5 * dt / set.inertia[i]) * set.torque[i];
@@ -327,10 +314,10 @@ void DemStep::estimate_work(std::size_t n) {
     // row; the per-particle pass its own update and its wall triangles. The weights are rough,
     // read off the stage profile, not fitted: rebalance() corrects them.
     const auto offsets = grid_.offsets();
-    for (LoopBalance& b : balance_) b.work_prefix.assign(n + 1, 0.0);
-    auto& kick = balance(Loop::kick_drift).work_prefix;
-    auto& pairs = balance(Loop::pairs).work_prefix;
-    auto& pass = balance(Loop::per_particle).work_prefix;
+    for (WorkPartition& p : partitions_) p.work_prefix().assign(n + 1, 0.0);
+    auto& kick = partition(Loop::kick_drift).work_prefix();
+    auto& pairs = partition(Loop::pairs).work_prefix();
+    auto& pass = partition(Loop::per_particle).work_prefix();
     for (std::size_t i = 0; i < n; ++i) {
         kick[i + 1] = kick[i] + 1.0;
         pairs[i + 1] = pairs[i] + 1.0 + (offsets[i + 1] - offsets[i]);
@@ -349,52 +336,15 @@ double DemStep::scan_limit() const {
 
 std::pair<std::size_t, std::size_t> DemStep::block_of(Loop loop, int t, int threads,
                                                       std::size_t n) const {
-    const LoopBalance& b = balance_[static_cast<int>(loop)];
-    if (b.work_prefix.size() != n + 1) return {n * t / threads, n * (t + 1) / threads};
-    const bool shared = b.share.size() == static_cast<std::size_t>(threads);
-    const double total = b.work_prefix.back();
-    const auto bound = [&](int k) -> std::size_t {
-        if (k == 0) return 0;
-        if (k == threads) return n;
-        double before = 0.0;  // the work of threads [0, k)
-        for (int q = 0; q < k; ++q) before += shared ? b.share[q] : 1.0 / threads;
-        const auto it =
-            std::lower_bound(b.work_prefix.begin(), b.work_prefix.end(), total * before);
-        return static_cast<std::size_t>(it - b.work_prefix.begin());
-    };
-    return {bound(t), bound(t + 1)};
+    return partitions_[static_cast<int>(loop)].block(t, threads, n);
 }
 
 void DemStep::prepare_shares(int threads) {
-    for (LoopBalance& b : balance_) {
-        if (b.share.size() == static_cast<std::size_t>(threads)) continue;
-        b.share.assign(threads, 1.0 / threads);
-        b.busy_seconds.assign(threads, 0.0);
-    }
+    for (WorkPartition& p : partitions_) p.prepare(threads);
 }
 
 void DemStep::rebalance() {
-    // each thread's speed is its share of the work over its busy time; move the shares a part
-    // of the way towards the speeds so that one noisy step does not swing them
-    for (LoopBalance& b : balance_) {
-        const std::size_t threads = b.share.size();
-        double total_speed = 0.0;
-        bool timed = true;
-        for (std::size_t t = 0; t < threads; ++t) {
-            timed = timed && b.busy_seconds[t] > 0.0;
-            if (timed) total_speed += b.share[t] / b.busy_seconds[t];
-        }
-        if (timed)
-            for (std::size_t t = 0; t < threads; ++t) {
-                const double target = b.share[t] / b.busy_seconds[t] / total_speed;
-                b.share[t] =
-                    std::clamp(0.8 * b.share[t] + 0.2 * target, 0.25 / threads, 4.0 / threads);
-            }
-        double sum = 0.0;
-        for (const double x : b.share) sum += x;
-        for (double& x : b.share) x /= sum;
-        b.busy_seconds.assign(threads, 0.0);
-    }
+    for (WorkPartition& p : partitions_) p.rebalance();
 }
 
 std::vector<PairHistoryEntry> DemStep::pair_history(const ParticleSet& set) const {
@@ -445,7 +395,7 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
         const int thread = omp_get_thread_num();
         const auto [first, last] = block_of(Loop::pairs, thread, omp_get_num_threads(), n);
         const PartnerSink sink{last, &cross_[thread]};
-        const BusyTimer busy(balance(Loop::pairs).busy_seconds);
+        const WorkPartition::BusyTimer busy(partition(Loop::pairs));
         for (std::size_t i = last; i-- > first;) {
             double largest = 0.0;
             Vec3 f = Vec3::Zero(), t = Vec3::Zero();
@@ -579,7 +529,7 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
         const int thread = omp_get_thread_num();
         const auto [first, last] = block_of(Loop::pairs, thread, omp_get_num_threads(), n);
         const PartnerSink sink{last, &cross_[thread]};
-        const BusyTimer busy(balance(Loop::pairs).busy_seconds);
+        const WorkPartition::BusyTimer busy(partition(Loop::pairs));
         ThreadBatch& tb = batches_[thread];
         PairBatch& b = tb.batch;
         int listed = 0;
@@ -807,7 +757,7 @@ void DemStep::per_particle_pass(ParticleSet& set, const Table& table, const Body
     {
         const auto [first, last] =
             block_of(Loop::per_particle, omp_get_thread_num(), omp_get_num_threads(), n);
-        const BusyTimer busy(balance(Loop::per_particle).busy_seconds);
+        const WorkPartition::BusyTimer busy(partition(Loop::per_particle));
         for (std::size_t i = first; i < last; ++i) {
             Vec3 f = set.force[i], t = set.torque[i];
             if (const std::uint32_t k = wall_index_[i]; k != far_from_walls) {

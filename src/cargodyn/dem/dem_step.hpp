@@ -24,6 +24,7 @@
 #include "cargodyn/core/rigid_motion.hpp"
 #include "cargodyn/dem/contact_law.hpp"
 #include "cargodyn/dem/pair_batch.hpp"
+#include "cargodyn/dem/work_partition.hpp"
 #include "cargodyn/geometry/mesh_contact_grid.hpp"
 #include "cargodyn/geometry/triangle_mesh.hpp"
 #include "cargodyn/particles/neighbor_grid.hpp"
@@ -203,20 +204,15 @@ class DemStep {
 
     /// The fused step's parallel loops, each with its own partition of the particles.
     enum class Loop { kick_drift, pairs, per_particle, count };
-    /// The particles [first, last) of thread `t` of `threads` in `loop`: contiguous blocks whose
-    /// estimated work in that loop follows the thread's share of it (rebalance()). The loops
-    /// weigh a particle differently (the kick is the same for all, the pair loop follows the
-    /// row, the per-particle pass the walls), so one partition for all three left each loop
-    /// unbalanced (docs/benchmarks.md); blocks stay contiguous, so most of a particle's data
-    /// stays in one core's cache from loop to loop. Which thread computes a particle does not
-    /// change its bits.
+    /// The particles [first, last) of thread `t` of `threads` in `loop`, from the loop's own
+    /// WorkPartition: the loops weigh a particle differently (the kick is the same for all, the
+    /// pair loop follows the row, the per-particle pass the walls), so one partition for all three
+    /// left each loop unbalanced (docs/benchmarks.md).
     std::pair<std::size_t, std::size_t> block_of(Loop loop, int t, int threads,
                                                  std::size_t n) const;
-    /// Equal shares for a new thread count.
+    /// Equal shares for a new thread count, in every loop's partition.
     void prepare_shares(int threads);
-    /// Shares of each loop's work by the threads' measured speed in it: cores of one machine
-    /// need not be equally fast (a virtual machine's cores share their hosts; hybrid
-    /// processors), and the work estimate is rough.
+    /// Every loop's shares moved by its threads' measured speed (WorkPartition::rebalance).
     void rebalance();
     /// Gap at the build beyond which a pair cannot touch now: 2 x the largest drift since the
     /// build, plus round-off (the slots are in gap order, so pair loops stop at the first).
@@ -258,14 +254,9 @@ class DemStep {
     std::vector<std::uint32_t> wall_candidates_;  ///< triangles within radius + skin at rebuild
     bool clear_far_wall_history_ = false;         ///< the next wall stage empties the far histories
 
-    /// How one loop's work is split among the threads.
-    struct LoopBalance {
-        std::vector<double> work_prefix;   ///< estimated work of particles [0, i), from the lists
-        std::vector<double> share;         ///< each thread's share of the work (sums to 1)
-        std::vector<double> busy_seconds;  ///< each thread's time in the loop this step
-    };
-    std::array<LoopBalance, static_cast<int>(Loop::count)> balance_;
-    LoopBalance& balance(Loop loop) { return balance_[static_cast<int>(loop)]; }
+    /// One partition of the particles per parallel loop of the fused step.
+    std::array<WorkPartition, static_cast<int>(Loop::count)> partitions_;
+    WorkPartition& partition(Loop loop) { return partitions_[static_cast<int>(loop)]; }
 
     Wrench wall_wrench_;
     double max_overlap_ = 0.0;
