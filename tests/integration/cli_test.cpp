@@ -79,6 +79,12 @@ TEST_F(Cli, RunWritesEveryResult) {
     std::string header;
     std::getline(csv, header);
     EXPECT_NE(header.find("force_world_x [N]"), std::string::npos) << header;
+    // the stage shares are those of the step that ran: the fused step's loops (and the staged
+    // force stages of the one evaluation that primes it), never the stages it does not run
+    const std::string summary_text = testing_support::read_file(out / "summary.json");
+    EXPECT_NE(summary_text.find("\"per_particle_pass\""), std::string::npos) << summary_text;
+    EXPECT_EQ(summary_text.find("\"integrate_second_half\""), std::string::npos) << summary_text;
+    EXPECT_EQ(summary_text.find("\"check\""), std::string::npos) << summary_text;
     EXPECT_NE(header.find("time [s]"), std::string::npos);
 
     // a second run from the settled checkpoint does not settle again

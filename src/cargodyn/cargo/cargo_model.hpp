@@ -91,15 +91,19 @@ struct SettlingFacts {
 /// The settling facts of settle.json, in their order (from_checkpoint ... kinetic energy).
 void add_settling_facts(io::JsonValue& settle, const SettlingFacts& facts);
 
-/// Each stage's share of the time a step has spent, by stage name [-]; `Step` is dem::DemStep or
-/// sph::SphStep, `Stage` its stage enum.
+/// Each stage's share of the time the step has spent, by stage name [-], for the stages that
+/// ran: the fused DEM step times its loops (kick and drift, the list update, pairs, the
+/// per-particle pass with walls, body forces, second kick and check), and only the evaluation
+/// that primes it runs the staged force stages; a stage that never ran is left out rather than
+/// reported as 0. `Step` is dem::DemStep or sph::SphStep, `Stage` its stage enum.
 template <class Stage, class Step>
 io::JsonValue stage_shares(const Step& step) {
     io::JsonValue shares = io::JsonValue::object();
     double total = 0.0;
     for (double seconds : step.stage_seconds()) total += seconds;
     for (int k = 0; k < static_cast<int>(Stage::count); ++k)
-        shares[stage_name(static_cast<Stage>(k))] = total > 0 ? step.stage_seconds()[k] / total : 0.0;
+        if (const double seconds = step.stage_seconds()[k]; seconds > 0.0)
+            shares[stage_name(static_cast<Stage>(k))] = seconds / total;
     return shares;
 }
 
