@@ -88,11 +88,12 @@ struct ManoeuvreResult {
 class Manoeuvre {
 public:
     /// Sets the truck's road friction and entry speed (Truck::set_speed resets its state), then
-    /// runs it straight ahead with the speed held for settle_time, the driver following the
-    /// path's straight start, until suspension and tyres are at rest with the load; moves it back
-    /// to the start and restarts the clock at 0. The normal forces it then has are the wheels'
-    /// static ones, F_z / F_z,static = 1 at t = 0. Without this the truck began in the lever-rule
-    /// design position and its normal forces swung by 0.3 % over the first half second.
+    /// runs it straight ahead for settle_time, the driver holding the speed (with a feed-forward
+    /// of the rolling resistance) and a straight line, until suspension and tyres are at rest
+    /// with the load; moves it back to the start and restarts the clock at 0. The normal forces
+    /// it then has are the wheels' static ones, F_z / F_z,static = 1 at t = 0. Without this the
+    /// truck began in the lever-rule design position and its normal forces swung by 0.4 % over
+    /// the first 0.3 s.
     Manoeuvre(Truck& truck, const ManoeuvreConfig& config, const DriverParameters& driver);
 
     /// The end conditions: standstill after braking, the lane change complete, the time limit.
