@@ -6,7 +6,7 @@
 // Tolerance from issue 5: 10 % at every tabulated T from 1.63 on (T up to 3, where the front is
 // 3.7 a). Earlier the experiment's gate removal delays the front: computed fronts lead there
 // (validation-data.md 2b; Colagrossi & Landrini 2003, J. Comput. Phys. 191:448, fig. 6), here by
-// 14 % at T = 1.19 and 12 % at T = 1.43, which the test records but does not hold to 10 %.
+// 11.9 % at T = 1.19 and 10.6 % at T = 1.43, which the test records but does not hold to 10 %.
 #include "validation/sph/sph_scene.hpp"
 
 #include <gtest/gtest.h>
