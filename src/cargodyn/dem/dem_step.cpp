@@ -815,20 +815,16 @@ void DemStep::throw_bad(const ParticleSet& set, std::size_t bad, Stage after) co
 }
 
 double stable_time_step(const DemConfig& config, double min_radius, double safety) {
-    const auto law = make_contact_law(config.law, config.materials);
-    double dt = std::numeric_limits<double>::max();
-    for (const Material& m : config.materials) {
-        const double mass = m.density * 4.0 / 3.0 * std::numbers::pi * std::pow(min_radius, 3);
-        if (std::holds_alternative<PairTable<LinearSpringDashpot::Pair>>(law)) {
-            const auto p = LinearSpringDashpot::make_pair(m, m);
-            dt = std::min(dt, safety * LinearSpringDashpot::contact_time(p, 0.5 * mass));
-        } else {
-            dt =
-                std::min(dt, safety * HertzMindlin::rayleigh_time(
-                                          min_radius, m.density, m.young_modulus, m.poisson_ratio));
-        }
-    }
-    return dt;
+    // each law states its own time scale (Law::time_scale): a law without one does not compile,
+    // rather than being stepped at another law's scale
+    return std::visit(
+        [&](const auto& table) {
+            using Law = typename LawOf<std::decay_t<decltype(table)>>::type;
+            double dt = std::numeric_limits<double>::max();
+            for (const Material& m : config.materials) dt = std::min(dt, safety * Law::time_scale(m, min_radius));
+            return dt;
+        },
+        make_contact_law(config.law, config.materials));
 }
 
 }  // namespace cargodyn::dem

@@ -65,6 +65,12 @@ struct HertzMindlin {
         return std::numbers::pi * radius * std::sqrt(density / shear) /
                (0.1631 * poisson + 0.8766);
     }
+
+    /// The law's time scale for spheres of `radius` of material `m` [s], which the stable step is
+    /// a fraction of (stable_time_step): the Rayleigh time.
+    static double time_scale(const Material& m, double radius) {
+        return rayleigh_time(radius, m.density, m.young_modulus, m.poisson_ratio);
+    }
 };
 
 }  // namespace cargodyn::dem

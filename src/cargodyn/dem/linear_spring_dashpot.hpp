@@ -56,6 +56,13 @@ struct LinearSpringDashpot {
         const double w0 = std::sqrt(p.kn / effective_mass);
         return std::numbers::pi / (w0 * std::sqrt(1.0 - p.zeta * p.zeta));
     }
+
+    /// The law's time scale for spheres of `radius` of material `m` [s], which the stable step is
+    /// a fraction of (stable_time_step): the contact duration of two of them.
+    static double time_scale(const Material& m, double radius) {
+        const double mass = m.density * 4.0 / 3.0 * std::numbers::pi * std::pow(radius, 3);
+        return contact_time(make_pair(m, m), 0.5 * mass);
+    }
 };
 
 }  // namespace cargodyn::dem
