@@ -13,7 +13,9 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <csignal>
 #include <sys/wait.h>
+#include <vector>
 #include <unistd.h>
 
 namespace cargodyn::testing_support {
@@ -40,12 +42,26 @@ inline std::string read_file(const std::filesystem::path& file) {
     return text.str();
 }
 
+/// The servers start_server() started and that may still run; CliTest::TearDown stops them, so
+/// a test that fails before its client ends the session leaves no `cargodyn serve` behind.
+inline std::vector<pid_t>& started_servers() {
+    static std::vector<pid_t> pids;
+    return pids;
+}
+
 /// Start `cargodyn serve ARGS --port 0` in the background, its output to `log`, and return the
 /// port its first log line names; "" (with a test failure) if it names none within 30 s.
 inline std::string start_server(const std::string& args, const std::filesystem::path& log) {
     const std::string command = std::string(CARGODYN_BINARY) + " serve " + args + " --port 0 > " +
-                                log.string() + " 2>&1 &";
-    EXPECT_EQ(std::system(command.c_str()), 0);
+                                log.string() + " 2>&1 & echo $!";
+    FILE* pipe = popen(command.c_str(), "r");
+    EXPECT_NE(pipe, nullptr);
+    long pid = 0;
+    if (pipe) {
+        EXPECT_EQ(std::fscanf(pipe, "%ld", &pid), 1);
+        pclose(pipe);
+    }
+    if (pid > 0) started_servers().push_back(static_cast<pid_t>(pid));
     std::smatch m;
     std::string text;
     const std::regex listening("listening on 127\\.0\\.0\\.1:([0-9]+)");
@@ -68,7 +84,12 @@ protected:
         std::filesystem::create_directories(dir_);
         ::setenv("CARGODYN_CACHE_DIR", (dir_ / "cache").c_str(), 1);
     }
-    void TearDown() override { std::filesystem::remove_all(dir_); }
+    void TearDown() override {
+        for (const pid_t pid : testing_support::started_servers())
+            if (::kill(pid, 0) == 0) ::kill(pid, SIGTERM);  // still serving: the test ended early
+        testing_support::started_servers().clear();
+        std::filesystem::remove_all(dir_);
+    }
 
     std::filesystem::path write(const std::string& name, const std::string& text) const {
         std::ofstream(dir_ / name) << text;
