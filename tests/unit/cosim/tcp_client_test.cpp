@@ -132,12 +132,13 @@ TEST(TcpCargoClient, WelcomeReportsIntervalTimeStepAndStartTime) {
 
 TEST(TcpCargoClient, ConnectionRefusedIsReportedAtOnce) {
     Watchdog watchdog;
-    std::uint16_t port = 0;
-    {
-        asio::io_context io;
-        asio::ip::tcp::acceptor a(io, {asio::ip::make_address("127.0.0.1"), 0});
-        port = a.local_endpoint().port();
-    }  // closed: nothing listens there now
+    // a socket bound to a free port and held, but not listening: the port stays ours (a closed
+    // one could be taken by a test running beside this one) and a connection to it is refused
+    asio::io_context io;
+    asio::ip::tcp::socket held(io);
+    held.open(asio::ip::tcp::v4());
+    held.bind({asio::ip::make_address("127.0.0.1"), 0});
+    const std::uint16_t port = held.local_endpoint().port();
     const std::string message =
         expect_fault(ErrorCode::connection_closed, [&] { TcpCargoClient c(client_options(port)); });
     EXPECT_TRUE(contains(message, "cannot connect")) << message;
