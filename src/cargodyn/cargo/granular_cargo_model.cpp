@@ -10,14 +10,9 @@
 
 namespace cargodyn::cargo {
 
-GranularCargoModel::GranularCargoModel(std::unique_ptr<ParticleCargo> cargo) : cargo_(std::move(cargo)) {
-    if (!cargo_) throw SimulationError("GranularCargoModel needs a cargo");
-}
-
-CargoWrench GranularCargoModel::advance_to(double t_end, const MotionFunction& motion) {
-    CargoWrench w;
-    w.tank = cargo_->advance(t_end, motion, 0.0, &w.world);
-    return w;
+GranularCargoModel::GranularCargoModel(std::unique_ptr<ParticleCargo> cargo) {
+    if (!cargo) throw SimulationError("GranularCargoModel needs a cargo");
+    cargo_ = std::move(cargo);
 }
 
 std::vector<std::uint8_t> GranularCargoModel::save_state() const {
@@ -48,10 +43,6 @@ std::unique_ptr<CargoModel> GranularCargoModel::clone() const {
 std::string GranularCargoModel::label() const {
     return fmt::format("{} particles", cargo_->particles().size());
 }
-
-double GranularCargoModel::kinetic_energy() const { return particles::kinetic_energy(cargo_->particles()); }
-
-Vec3 GranularCargoModel::centre_of_gravity() const { return particles::centre_of_mass(cargo_->particles()); }
 
 std::vector<CargoColumn> GranularCargoModel::columns() const {
     return {{"max_overlap", "m", "max_overlap_m"}, {"contacts", "", ""}};

@@ -3,20 +3,18 @@
 // particle frames, the granular checkpoint and the DEM stage shares.
 #pragma once
 
-#include "cargodyn/cargo/cargo_model.hpp"
 #include "cargodyn/cargo/particle_cargo.hpp"
+#include "cargodyn/cargo/particle_model_base.hpp"
 
 #include <memory>
 
 namespace cargodyn::cargo {
 
-class GranularCargoModel final : public CargoModel {
+class GranularCargoModel final : public ParticleModelBase<ParticleCargo> {
 public:
     explicit GranularCargoModel(std::unique_ptr<ParticleCargo> cargo);
 
     CargoProperties properties() const override { return properties_of(cargo_->particles()); }
-    double time() const override { return cargo_->time(); }
-    CargoWrench advance_to(double t_end, const MotionFunction& motion) override;
     /// The granular checkpoint (io/checkpoint.hpp) of the current state.
     std::vector<std::uint8_t> save_state() const override;
     void restore_state(std::span<const std::uint8_t> state) override;
@@ -25,10 +23,6 @@ public:
 
     std::string kind() const override { return "granular"; }
     std::string label() const override;
-    std::size_t steps_taken() const override { return cargo_->steps_taken(); }
-    double kinetic_energy() const override;
-    Vec3 centre_of_gravity() const override;
-    const geometry::TriangleMesh* tank() const override { return &cargo_->tank(); }
     /// max_overlap [m] (its peak as max_overlap_m) and contacts.
     std::vector<CargoColumn> columns() const override;
     void sample(std::vector<double>& row) const override;
@@ -39,11 +33,6 @@ public:
     void add_summary_tail(io::JsonValue& summary) const override;
     void describe_settled(io::JsonValue& settle, const SettlingFacts& facts,
                           const std::string& fingerprint) const override;
-
-    const ParticleCargo& cargo() const { return *cargo_; }
-
-private:
-    std::unique_ptr<ParticleCargo> cargo_;
 };
 
 }  // namespace cargodyn::cargo

@@ -60,12 +60,6 @@ CargoProperties LiquidCargoModel::properties() const {
     return p;
 }
 
-CargoWrench LiquidCargoModel::advance_to(double t_end, const MotionFunction& motion) {
-    CargoWrench w;
-    w.tank = cargo_->advance(t_end, motion, 0.0, &w.world);
-    return w;
-}
-
 Wrench LiquidCargoModel::advance(const TankMotionInterval& interval) {
     if (!(interval.t_end > interval.t_begin))
         throw SimulationError(fmt::format("co-simulation: empty exchange interval [{}, {}] s",
@@ -101,10 +95,6 @@ std::unique_ptr<CargoModel> LiquidCargoModel::clone() const {
 std::string LiquidCargoModel::label() const {
     return fmt::format("{} SPH particles", cargo_->particles().size());
 }
-
-double LiquidCargoModel::kinetic_energy() const { return particles::kinetic_energy(cargo_->particles()); }
-
-Vec3 LiquidCargoModel::centre_of_gravity() const { return particles::centre_of_mass(cargo_->particles()); }
 
 std::vector<CargoColumn> LiquidCargoModel::columns() const {
     return {{"max_density_deviation", "", "max_density_deviation"}, {"time_step", "s", ""}};

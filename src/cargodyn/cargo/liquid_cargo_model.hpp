@@ -1,28 +1,24 @@
 // The liquid cargo (SPH) behind the one cargo interface: advances the liquid under the tank
 // motion, the SPH step adapting inside each span and landing on its end exactly, and returns the
-// mean wall wrench (docs/models/sph.md, "Coupling"); offers the density-deviation and time-step
+// mean wall wrench, sum_k dt_k W_k / H with W_k the midpoint wall wrench of SPH step k (in world
+// axes each W_k turned by its step's midpoint orientation; docs/models/sph.md, "Coupling"); offers the density-deviation and time-step
 // columns, particle and free-surface frames, the liquid checkpoint and the SPH stage shares.
 #pragma once
 
-#include "cargodyn/cargo/cargo_model.hpp"
 #include "cargodyn/cargo/liquid_cargo.hpp"
+#include "cargodyn/cargo/particle_model_base.hpp"
 
 #include <memory>
 
 namespace cargodyn::cargo {
 
-class LiquidCargoModel final : public CargoModel {
+class LiquidCargoModel final : public ParticleModelBase<LiquidCargo> {
 public:
     /// Rebuilds the cargo from its state alone (see the constructor's comment).
     explicit LiquidCargoModel(std::unique_ptr<LiquidCargo> cargo);
 
     /// Mass, centre of mass and inertia of the liquid as point masses [tank frame].
     CargoProperties properties() const override;
-    double time() const override { return cargo_->time(); }
-    /// Mean wrench over the span: sum_k dt_k W_k / H with W_k the midpoint wall wrench of SPH
-    /// step k (tank axes), and the same with each W_k turned into world by its step's midpoint
-    /// orientation.
-    CargoWrench advance_to(double t_end, const MotionFunction& motion) override;
     /// Also refuses an empty interval, and sets the clock to the interval's start so that the
     /// last step lands on its end bit for bit.
     Wrench advance(const TankMotionInterval& interval) override;
@@ -34,10 +30,6 @@ public:
 
     std::string kind() const override { return "liquid"; }
     std::string label() const override;
-    std::size_t steps_taken() const override { return cargo_->steps_taken(); }
-    double kinetic_energy() const override;
-    Vec3 centre_of_gravity() const override;
-    const geometry::TriangleMesh* tank() const override { return &cargo_->tank(); }
     /// max_density_deviation (its peak under the same name) and time_step [s].
     std::vector<CargoColumn> columns() const override;
     void sample(std::vector<double>& row) const override;
@@ -50,10 +42,6 @@ public:
     void describe_settled(io::JsonValue& settle, const SettlingFacts& facts,
                           const std::string& fingerprint) const override;
 
-    const LiquidCargo& cargo() const { return *cargo_; }
-
-private:
-    std::unique_ptr<LiquidCargo> cargo_;
 };
 
 /// max |rho / rho0 - 1| over the liquid's particles [-].
