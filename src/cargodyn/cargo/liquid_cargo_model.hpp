@@ -1,8 +1,9 @@
 // The liquid cargo (SPH) behind the one cargo interface: advances the liquid under the tank
 // motion, the SPH step adapting inside each span and landing on its end exactly, and returns the
 // mean wall wrench, sum_k dt_k W_k / H with W_k the midpoint wall wrench of SPH step k (in world
-// axes each W_k turned by its step's midpoint orientation; docs/models/sph.md, "Coupling"); offers the density-deviation and time-step
-// columns, particle and free-surface frames, the liquid checkpoint and the SPH stage shares.
+// axes each W_k turned by its step's midpoint orientation; docs/models/sph.md, "Coupling").
+// Offers the density-deviation and time-step columns, particle and free-surface frames, the
+// liquid checkpoint and the SPH stage shares.
 #pragma once
 
 #include "cargodyn/cargo/liquid_cargo.hpp"
