@@ -36,8 +36,8 @@ bool scalar_pairs_from_env() {
 dem::DemConfig bench_config(bool staged = false) {
     dem::Material m;
     m.density = 2500.0;
-    m.young_modulus = 5e6;
-    m.poisson_ratio = 0.3;
+    m.parameters<dem::HertzMindlin>().young_modulus = 5e6;
+    m.parameters<dem::HertzMindlin>().poisson_ratio = 0.3;
     m.restitution = 0.5;
     m.friction = m.wall_friction = 0.5;
     dem::DemConfig c;

@@ -12,7 +12,7 @@ namespace cargodyn::test {
 inline dem::Material linear_material(double restitution, double friction, double kn = 1e5) {
     dem::Material m;
     m.density = 2500.0;
-    m.normal_stiffness = kn;
+    m.parameters<dem::LinearSpringDashpot>().normal_stiffness = kn;
     m.restitution = restitution;
     m.friction = friction;
     m.wall_friction = friction;

@@ -2,41 +2,29 @@
 
 #include "cargodyn/core/error.hpp"
 
-namespace cargodyn::dem {
+#include <fmt/format.h>
 
-namespace {
-template <std::size_t I = 0>
-void collect(std::vector<std::string>& out) {
-    if constexpr (I < std::variant_size_v<ContactLawTable>) {
-        using Law = typename LawOf<std::variant_alternative_t<I, ContactLawTable>>::type;
-        out.emplace_back(Law::keyword);
-        collect<I + 1>(out);
-    }
-}
-template <std::size_t I = 0>
-ContactLawTable make(const std::string& keyword, const std::vector<Material>& materials) {
-    if constexpr (I < std::variant_size_v<ContactLawTable>) {
-        using Law = typename LawOf<std::variant_alternative_t<I, ContactLawTable>>::type;
-        if (keyword == Law::keyword) return make_pair_table<Law>(materials);
-        return make<I + 1>(keyword, materials);
-    } else {
-        throw ScenarioError("unknown contact law '" + keyword + "'");
-    }
-}
-}  // namespace
+namespace cargodyn::dem {
 
 std::vector<std::string> contact_law_keywords() {
     std::vector<std::string> out;
-    collect(out);
+    ContactLaws::for_each([&]<class Law>() { out.emplace_back(Law::keyword); });
     return out;
 }
 
+void throw_unknown_contact_law(const std::string& keyword) {
+    throw ScenarioError(fmt::format("unknown contact law '{}'; known: {}", keyword,
+                                    fmt::join(contact_law_keywords(), ", ")));
+}
+
 ContactLawTable make_contact_law(const std::string& keyword, const std::vector<Material>& materials) {
-    return make(keyword, materials);
+    ContactLawTable table;
+    with_contact_law(keyword, [&]<class Law>() { table = make_pair_table<Law>(materials); });
+    return table;
 }
 
 std::string keyword_of(const ContactLawTable& law) {
-    return std::visit([](const auto& t) { return std::string(LawOf<std::decay_t<decltype(t)>>::type::keyword); }, law);
+    return std::visit([](const auto& t) { return std::string(std::decay_t<decltype(t)>::law::keyword); }, law);
 }
 
 }  // namespace cargodyn::dem

@@ -144,7 +144,7 @@ void DemStep::fused_step(ParticleSet& set, const FrameLoads& loads, double dt,
     const BodyLoad load = body_load_of(loads, damping_rate);
     std::visit(
         [&](const auto& table) {
-            using Law = typename LawOf<std::decay_t<decltype(table)>>::type;
+            using Law = typename std::decay_t<decltype(table)>::law;
             {
                 StageTimer t(stage_seconds_, Stage::pair_forces);
                 if (has_rolling_)
@@ -166,7 +166,7 @@ void DemStep::compute_forces(ParticleSet& set, const FrameLoads& loads, double d
                              double damping_rate) {
     std::visit(
         [&](const auto& table) {
-            using Law = typename LawOf<std::decay_t<decltype(table)>>::type;
+            using Law = typename std::decay_t<decltype(table)>::law;
             {
                 StageTimer t(stage_seconds_, Stage::pair_forces);
                 if (has_rolling_)
@@ -422,7 +422,8 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
                     v[i] - v[j] - (radius[i] * w[i] + radius[j] * w[j]).cross(normal);
                 const double vn = v_rel.dot(normal);
                 const Vec3 vt = v_rel - vn * normal;
-                const auto normal_law = Law::evaluate(p, overlap, r_eff, m_eff, vn);
+                const auto normal_law = Law::evaluate(
+                    p, NormalContact{overlap, dist, radius[i], radius[j], r_eff, m_eff, vn});
                 const Vec3 ft = tangential_force(spring[s], normal, vt, normal_law.kt,
                                                  normal_law.ct, p.mu, normal_law.normal_force, dt);
                 const Vec3 force = normal_law.normal_force * normal + ft;
@@ -535,7 +536,7 @@ void DemStep::add_pair_forces_batched(ParticleSet& set, const Table& table, doub
         int listed = 0;
         const auto flush = [&] {
             b.size = listed;
-            evaluate_pairs(b, table.pairs.data(), table.materials == 1, dt);
+            evaluate_pairs(b, law_, dt);
             apply_batch<rolling>(set, tb, sink, table, dt);
             contacts += static_cast<std::size_t>(listed);
             listed = 0;
@@ -653,7 +654,9 @@ void DemStep::wall_contacts(ParticleSet& set, const Table& table, std::uint32_t 
         const Vec3 v_rel = set.v[i] - set.radius[i] * set.omega[i].cross(normal);
         const double vn = v_rel.dot(normal);
         const Vec3 vt = v_rel - vn * normal;
-        const auto normal_law = Law::evaluate(p, contact.overlap, set.radius[i], set.mass[i], vn);
+        const double r = set.radius[i];
+        const auto normal_law = Law::evaluate(
+            p, NormalContact{contact.overlap, r - contact.overlap, r, 0.0, r, set.mass[i], vn});
         const Vec3 ft = tangential_force(spring, normal, vt, normal_law.kt, normal_law.ct, p.mu,
                                          normal_law.normal_force, dt);
         const Vec3 f = normal_law.normal_force * normal + ft;
@@ -819,9 +822,9 @@ double stable_time_step(const DemConfig& config, double min_radius, double safet
     // rather than being stepped at another law's scale
     return std::visit(
         [&](const auto& table) {
-            using Law = typename LawOf<std::decay_t<decltype(table)>>::type;
+            using Law = typename std::decay_t<decltype(table)>::law;
             double dt = std::numeric_limits<double>::max();
-            for (const Material& m : config.materials) dt = std::min(dt, safety * Law::time_scale(m, min_radius));
+            for (const Material& m : config.materials) dt = std::min(dt, safety * Law::time_scale(m, m.parameters<Law>(), min_radius));
             return dt;
         },
         make_contact_law(config.law, config.materials));

@@ -264,8 +264,8 @@ class DemStep {
     std::array<double, static_cast<int>(Stage::count)> stage_seconds_{};
 };
 
-/// Time step [s] from the stiffest contact: `safety` x the linear contact duration, or x the
-/// Rayleigh time for Hertz-Mindlin.
+/// Time step [s] from the stiffest contact: `safety` x the law's own time scale over the materials
+/// (Law::time_scale: the contact duration of the linear law, the Rayleigh time of Hertz).
 double stable_time_step(const DemConfig& config, double min_radius, double safety);
 
 }  // namespace cargodyn::dem

@@ -2,8 +2,10 @@
 // (Cundall & Strack 1979; e = exp(-zeta pi / sqrt(1 - zeta^2)), see docs/models/dem_contact.md).
 #pragma once
 
+#include "cargodyn/core/model_parameter.hpp"
 #include "cargodyn/dem/material.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -11,6 +13,18 @@ namespace cargodyn::dem {
 
 struct LinearSpringDashpot {
     static constexpr const char* keyword = "linear_spring_dashpot";
+
+    /// The law's own material parameters.
+    struct Parameters {
+        double normal_stiffness = 1e5;                  ///< k_n [N/m]
+        double tangential_stiffness_ratio = 2.0 / 7.0;  ///< k_t / k_n [-]
+    };
+    static constexpr std::array<NumberParameter<Parameters>, 2> parameters = {{
+        {.key = "normal_stiffness", .member = &Parameters::normal_stiffness, .unit = "N/m",
+         .required = true},
+        {.key = "tangential_stiffness_ratio", .member = &Parameters::tangential_stiffness_ratio,
+         .min = 0.0, .max = 1.0},
+    }};
 
     struct Pair {
         double kn = 0.0;       ///< normal stiffness [N/m]
@@ -25,16 +39,18 @@ struct LinearSpringDashpot {
         const double l = std::log(e);
         return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
     }
-    static Pair make_pair(const Material& a, const Material& b) {
+    static Pair make_pair(const GrainProperties& a, const Parameters& pa,
+                          const GrainProperties& b, const Parameters& pb) {
         // springs in series; the geometric mean keeps a single-material table exact
-        const double kn = 2.0 * a.normal_stiffness * b.normal_stiffness /
-                          (a.normal_stiffness + b.normal_stiffness);
-        const double ratio = 0.5 * (a.tangential_stiffness_ratio + b.tangential_stiffness_ratio);
+        const double kn = 2.0 * pa.normal_stiffness * pb.normal_stiffness /
+                          (pa.normal_stiffness + pb.normal_stiffness);
+        const double ratio =
+            0.5 * (pa.tangential_stiffness_ratio + pb.tangential_stiffness_ratio);
         return {kn, ratio * kn, damping_ratio(std::sqrt(a.restitution * b.restitution)),
                 std::sqrt(a.friction * b.friction), std::sqrt(a.rolling_friction * b.rolling_friction)};
     }
-    static Pair make_wall_pair(const Material& a) {
-        return {a.normal_stiffness, a.tangential_stiffness_ratio * a.normal_stiffness,
+    static Pair make_wall_pair(const GrainProperties& a, const Parameters& pa) {
+        return {pa.normal_stiffness, pa.tangential_stiffness_ratio * pa.normal_stiffness,
                 damping_ratio(a.restitution), a.wall_friction, a.rolling_friction};
     }
 
@@ -44,11 +60,10 @@ struct LinearSpringDashpot {
         double normal_force;
         double kt, ct;
     };
-    static Result evaluate(const Pair& p, double overlap, double /*effective_radius*/,
-                           double effective_mass, double normal_speed) {
-        const double cn = 2.0 * p.zeta * std::sqrt(p.kn * effective_mass);
-        const double ct = 2.0 * p.zeta * std::sqrt(p.kt * effective_mass);
-        return {p.kn * overlap - cn * normal_speed, p.kt, ct};
+    static Result evaluate(const Pair& p, const NormalContact& c) {
+        const double cn = 2.0 * p.zeta * std::sqrt(p.kn * c.effective_mass);
+        const double ct = 2.0 * p.zeta * std::sqrt(p.kt * c.effective_mass);
+        return {p.kn * c.overlap - cn * c.normal_speed, p.kt, ct};
     }
 
     /// Contact duration of a pair of effective mass m [s] (damped oscillator half period).
@@ -59,9 +74,9 @@ struct LinearSpringDashpot {
 
     /// The law's time scale for spheres of `radius` of material `m` [s], which the stable step is
     /// a fraction of (stable_time_step): the contact duration of two of them.
-    static double time_scale(const Material& m, double radius) {
+    static double time_scale(const GrainProperties& m, const Parameters& p, double radius) {
         const double mass = m.density * 4.0 / 3.0 * std::numbers::pi * std::pow(radius, 3);
-        return contact_time(make_pair(m, m), 0.5 * mass);
+        return contact_time(make_pair(m, p, m, p), 0.5 * mass);
     }
 };
 

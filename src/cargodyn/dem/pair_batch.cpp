@@ -45,7 +45,8 @@ template <class Law, bool uniform>
         const double vrz = b.vz[e] - (b.wx[e] * ny - b.wy[e] * nx);
         const double vn = sum3(vrx * nx, vry * ny, vrz * nz);
         const double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
-        const auto law = Law::evaluate(p, overlap, r_eff, m_eff, vn);
+        const auto law =
+            Law::evaluate(p, NormalContact{overlap, dist, b.ri[e], b.rj[e], r_eff, m_eff, vn});
 
         // the spring turned into the tangent plane at its old length
         double sx = b.sx[e], sy = b.sy[e], sz = b.sz[e];
@@ -158,13 +159,14 @@ const char* simd_level_name(SimdLevel l) {
     return "baseline";
 }
 
-void evaluate_pairs(PairBatch& batch, const HertzMindlin::Pair* table, bool uniform, double dt) {
-    kernel<HertzMindlin>()(batch, table, uniform, dt);
-}
-
-void evaluate_pairs(PairBatch& batch, const LinearSpringDashpot::Pair* table, bool uniform,
-                    double dt) {
-    kernel<LinearSpringDashpot>()(batch, table, uniform, dt);
+void evaluate_pairs(PairBatch& batch, const ContactLawTable& table, double dt) {
+    // every law of the list gets its three copies here, from the variant: nothing to add per law
+    std::visit(
+        [&](const auto& t) {
+            using Law = typename std::decay_t<decltype(t)>::law;
+            kernel<Law>()(batch, t.pairs.data(), t.materials == 1, dt);
+        },
+        table);
 }
 
 }  // namespace cargodyn::dem

@@ -13,8 +13,7 @@
 // tests/unit/dem/step_variants_test.cpp).
 #pragma once
 
-#include "cargodyn/dem/hertz_mindlin.hpp"
-#include "cargodyn/dem/linear_spring_dashpot.hpp"
+#include "cargodyn/dem/contact_law.hpp"
 
 #include <cstdint>
 
@@ -54,11 +53,8 @@ SimdLevel simd_level();
 void set_simd_level(SimdLevel level);
 const char* simd_level_name(SimdLevel level);
 
-/// Evaluate the law for entries [0, size) of `batch`: springs advanced, forces out. `table` is
-/// the law's pair table; `uniform` says every entry uses table[0] (one material), otherwise
-/// entry e uses table[pair_index[e]].
-void evaluate_pairs(PairBatch& batch, const HertzMindlin::Pair* table, bool uniform, double dt);
-void evaluate_pairs(PairBatch& batch, const LinearSpringDashpot::Pair* table, bool uniform,
-                    double dt);
+/// Evaluate the law of `table` for entries [0, size) of `batch`: springs advanced, forces out.
+/// Entry e uses the table's entry pair_index[e] (with one material, every entry uses entry 0).
+void evaluate_pairs(PairBatch& batch, const ContactLawTable& table, double dt);
 
 }  // namespace cargodyn::dem

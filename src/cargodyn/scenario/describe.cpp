@@ -70,6 +70,22 @@ std::string liquid_text(const Scenario& scenario) {
     return s;
 }
 
+/// The law and its own parameters, as its leaf declares them ("hertz_mindlin young_modulus 5e+06
+/// Pa, poisson_ratio 0.3").
+std::string law_text(const GranularConfig& g) {
+    std::string s = g.law;
+    dem::with_contact_law(g.law, [&]<class Law>() {
+        const auto& p = std::get<typename Law::Parameters>(g.law_parameters);
+        const char* separator = " ";
+        for (const auto& d : Law::parameters) {
+            s += fmt::format("{}{} {:g}{}{}", separator, d.key, p.*d.member, *d.unit ? " " : "",
+                             d.unit);
+            separator = ", ";
+        }
+    });
+    return s;
+}
+
 std::string cargo_text(const Scenario& scenario) {
     const CargoConfig& c = scenario.cargo;
     if (c.settles_as == CargoModelKind::liquid) return liquid_text(scenario);
@@ -80,12 +96,7 @@ std::string cargo_text(const Scenario& scenario) {
     s += fmt::format(", radius {} m, density {} kg/m^3", g.radius, g.density);
     if (const double n = estimated_particle_count(scenario); n > 0.0)
         s += fmt::format(", about {:.0f} particles", n);
-    if (g.law == ContactLawKind::hertz_mindlin)
-        s += fmt::format("\n          hertz_mindlin E {:g} Pa, nu {}", g.young_modulus,
-                         g.poisson_ratio);
-    else
-        s += fmt::format("\n          linear_spring_dashpot k_n {:g} N/m, k_t/k_n {:.4g}",
-                         g.normal_stiffness, g.tangential_stiffness_ratio);
+    s += "\n          " + law_text(g);
     s += fmt::format(", e {}, mu {} (wall {}), rolling {}", g.restitution, g.friction,
                      g.wall_friction, g.rolling_friction);
     if (c.checkpoint) s += fmt::format("\n          checkpoint {}", c.checkpoint->string());

@@ -176,13 +176,13 @@ TankConfig read_tank(TableReader r) {
 
 /// `smallest_dimension` of the tank [m] bounds the particle diameter (0: not checked).
 GranularConfig read_granular(TableReader r, double smallest_dimension) {
-    static const std::vector<KindKeys> laws = {
-        {"linear_spring_dashpot", {"normal_stiffness", "tangential_stiffness_ratio"}},
-        {"hertz_mindlin", {"young_modulus", "poisson_ratio"}},
-    };
+    // each law's keys, from its leaf's declaration
+    std::vector<KindKeys> laws;
+    dem::ContactLaws::for_each(
+        [&]<class Law>() { laws.push_back({Law::keyword, keys_of(Law::parameters)}); });
     GranularConfig g;
-    const std::string law = r.keyword("law", kinds_of(laws));
-    check_kind_keys(r, "law", law, laws,
+    g.law = r.keyword("law", kinds_of(laws));
+    check_kind_keys(r, "law", g.law, laws,
                     {"law", "radius", "density", "restitution", "friction", "wall_friction",
                      "rolling_friction", "time_step", "time_step_safety", "skin"});
 
@@ -201,17 +201,10 @@ GranularConfig read_granular(TableReader r, double smallest_dimension) {
     g.rolling_friction = r.number("rolling_friction", g.rolling_friction, Range::non_negative());
 
     // parameters of the chosen law
-    if (law == "hertz_mindlin") {
-        g.law = ContactLawKind::hertz_mindlin;
-        g.young_modulus = r.number("young_modulus", Range::positive("Pa"));
-        g.poisson_ratio = r.number("poisson_ratio", g.poisson_ratio, {0.0, 0.5, false, true, ""});
-    } else {
-        g.law = ContactLawKind::linear_spring_dashpot;
-        g.normal_stiffness = r.number("normal_stiffness", Range::positive("N/m"));
-        g.tangential_stiffness_ratio =
-            r.number("tangential_stiffness_ratio", g.tangential_stiffness_ratio,
-                     {0.0, 1.0, true, false, ""});
-    }
+    dem::with_contact_law(g.law, [&]<class Law>() {
+        read_parameters(r, Law::parameters,
+                        std::get<typename Law::Parameters>(g.law_parameters));
+    });
 
     // time stepping and neighbour search
     g.time_step = r.optional_number("time_step", Range::positive("s"));

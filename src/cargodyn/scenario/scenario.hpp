@@ -5,6 +5,7 @@
 // else.
 #pragma once
 
+#include "cargodyn/dem/contact_law.hpp"
 #include "cargodyn/scenario/coupling_config.hpp"
 #include "cargodyn/scenario/output_config.hpp"
 #include "cargodyn/scenario/vehicle_tables.hpp"
@@ -42,20 +43,16 @@ struct TankConfig {
     std::optional<std::array<double, 3>> reference_point;
 };
 
-enum class ContactLawKind { linear_spring_dashpot, hertz_mindlin };
-
 struct GranularConfig {
     double radius = 0.005;            ///< sphere radius [m]
     double density = 2500.0;          ///< solid density [kg/m^3]
-    ContactLawKind law = ContactLawKind::hertz_mindlin;
+    std::string law = dem::HertzMindlin::keyword;  ///< a keyword of dem::contact_law_keywords()
     double restitution = 0.5;         ///< normal coefficient of restitution [-]
     double friction = 0.5;            ///< Coulomb coefficient particle-particle [-]
     double wall_friction = 0.5;       ///< Coulomb coefficient particle-wall [-]
     double rolling_friction = 0.0;    ///< rolling resistance coefficient [-]
-    double young_modulus = 5e6;       ///< Hertz-Mindlin [Pa]
-    double poisson_ratio = 0.3;       ///< Hertz-Mindlin [-]
-    double normal_stiffness = 1e5;    ///< linear spring-dashpot [N/m]
-    double tangential_stiffness_ratio = 2.0 / 7.0;  ///< k_t / k_n (linear law) [-]
+    /// The law's own parameters, as its leaf declares them (the other laws' are left unread).
+    dem::ContactLaws::ParameterSet law_parameters;
     std::optional<double> time_step;  ///< [s]; derived from stiffness and mass when absent
     double time_step_safety = 0.1;    ///< fraction of the contact duration used as dt [-]
     double skin = 0.0;                ///< Verlet skin [m]; 0 = 0.4 radius

@@ -3,6 +3,8 @@
 // value and the value found (house-style B.8).
 #pragma once
 
+#include "cargodyn/core/model_parameter.hpp"
+
 #include <toml++/toml.h>
 
 #include <array>
@@ -83,6 +85,26 @@ private:
     std::string name_;
     std::set<std::string> used_;
 };
+
+/// Read the numbers a model declares (NumberParameter, in its leaf header) into `out`: a required
+/// one must be present, an optional one keeps out's value as its default.
+template <class P, std::size_t N>
+void read_parameters(TableReader& reader, const std::array<NumberParameter<P>, N>& declared,
+                     P& out) {
+    for (const NumberParameter<P>& d : declared) {
+        const Range range{d.min, d.max, d.min_open, d.max_open, d.unit};
+        out.*d.member = d.required ? reader.number(d.key, range)
+                                   : reader.number(d.key, out.*d.member, range);
+    }
+}
+
+/// The keys a model declares.
+template <class P, std::size_t N>
+std::vector<std::string> keys_of(const std::array<NumberParameter<P>, N>& declared) {
+    std::vector<std::string> keys;
+    for (const NumberParameter<P>& d : declared) keys.emplace_back(d.key);
+    return keys;
+}
 
 /// Parse a TOML file; syntax errors become ScenarioError with file, line and column.
 toml::table parse_toml_file(const std::filesystem::path& file);

@@ -53,19 +53,14 @@ geometry::TriangleMesh make_tank(const Scenario& s) {
 dem::DemConfig make_dem_config(const scenario::GranularConfig& g) {
     dem::Material m;
     m.density = g.density;
-    m.young_modulus = g.young_modulus;
-    m.poisson_ratio = g.poisson_ratio;
-    m.normal_stiffness = g.normal_stiffness;
-    m.tangential_stiffness_ratio = g.tangential_stiffness_ratio;
+    m.laws = g.law_parameters;
     m.restitution = g.restitution;
     m.friction = g.friction;
     m.wall_friction = g.wall_friction;
     m.rolling_friction = g.rolling_friction;
     dem::DemConfig c;
     c.materials = {m};
-    c.law = g.law == scenario::ContactLawKind::linear_spring_dashpot
-                ? dem::LinearSpringDashpot::keyword
-                : dem::HertzMindlin::keyword;
+    c.law = g.law;
     c.skin = g.skin;
     return c;
 }
@@ -157,6 +152,16 @@ std::uint64_t tank_hash(const Scenario& s) {
     return fnv1a(mesh.region.data(), mesh.region.size() * sizeof(int), h);
 }
 
+/// The law and its own parameters, every digit ("hertz_mindlin young_modulus=5000000 ...").
+std::string law_parameters_text(const scenario::GranularConfig& g) {
+    std::string text = g.law;
+    dem::with_contact_law(g.law, [&]<class Law>() {
+        const auto& p = std::get<typename Law::Parameters>(g.law_parameters);
+        for (const auto& d : Law::parameters) text += fmt::format(" {}={}", d.key, p.*d.member);
+    });
+    return text;
+}
+
 }  // namespace
 
 std::string fingerprint(const Scenario& s) {
@@ -184,12 +189,11 @@ std::string fingerprint(const Scenario& s) {
     // the skin sets when the neighbour lists are rebuilt, and with them the particles' order
     // and the order of the force sums: it changes the settled state's bits
     return fmt::format(
-        "{}; cargo fill={} mass={} jitter={} seed={}; granular r={} rho={} law={} e={} mu={} muw={} "
-        "mur={} E={} nu={} kn={} kt/kn={} dt={} skin={}; {}",
+        "{}; cargo fill={} mass={} jitter={} seed={}; granular r={} rho={} e={} mu={} muw={} "
+        "mur={} law={} dt={} skin={}; {}",
         tank, s.cargo.fill_fraction.value_or(-1), s.cargo.mass.value_or(-1), s.cargo.jitter, s.run.seed,
-        g.radius, g.density, static_cast<int>(g.law), g.restitution, g.friction, g.wall_friction,
-        g.rolling_friction, g.young_modulus, g.poisson_ratio, g.normal_stiffness, g.tangential_stiffness_ratio,
-        time_step(s), g.skin, settling);
+        g.radius, g.density, g.restitution, g.friction, g.wall_friction, g.rolling_friction,
+        law_parameters_text(g), time_step(s), g.skin, settling);
 }
 
 std::filesystem::path settled_cache_file(const Scenario& s) {

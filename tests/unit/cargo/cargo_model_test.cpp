@@ -105,7 +105,7 @@ std::unique_ptr<ParticleCargo> small_granular_cargo() {
     fill.fill_fraction = 0.4;
     dem::DemConfig config;
     config.law = "linear_spring_dashpot";
-    config.materials[0].normal_stiffness = 2e4;
+    config.materials[0].parameters<dem::LinearSpringDashpot>().normal_stiffness = 2e4;
     auto cargo = std::make_unique<ParticleCargo>(tank, fill_lattice(tank, fill), config, 2e-4);
     SettlingParams settling;
     settling.max_time = 0.3;

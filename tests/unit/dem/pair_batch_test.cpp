@@ -68,7 +68,8 @@ Expected scalar_law(const PairBatch& b, int e, const typename Law::Pair& p) {
                        Vec3(b.wx[e], b.wy[e], b.wz[e]).cross(normal);
     const double vn = v_rel.dot(normal);
     const Vec3 vt = v_rel - vn * normal;
-    const auto law = Law::evaluate(p, overlap, r_eff, m_eff, vn);
+    const auto law =
+        Law::evaluate(p, NormalContact{overlap, dist, b.ri[e], b.rj[e], r_eff, m_eff, vn});
     Vec3 spring(b.sx[e], b.sy[e], b.sz[e]);
     const Vec3 ft = tangential_force(spring, normal, vt, law.kt, law.ct, p.mu, law.normal_force, dt);
     const double cap = p.mu * std::abs(law.normal_force);
@@ -87,8 +88,10 @@ template <class Law>
 void check_every_level(int materials) {
     std::vector<Material> m(materials);
     for (int k = 0; k < materials; ++k) {
-        m[k].young_modulus = 5e6 * (1 + 3 * k);
-        m[k].normal_stiffness = 2e4 * (1 + k);
+        m[k].parameters<HertzMindlin>().young_modulus = 5e6 * (1 + 3 * k);
+        m[k].parameters<HertzSjkr>().young_modulus = 5e6 * (1 + 3 * k);
+        m[k].parameters<HertzSjkr>().cohesion_energy_density = 2e5 * (1 + k);
+        m[k].parameters<LinearSpringDashpot>().normal_stiffness = 2e4 * (1 + k);
         m[k].restitution = 0.5 + 0.3 * k;
         m[k].friction = 0.5 - 0.2 * k;
     }
@@ -106,7 +109,7 @@ void check_every_level(int materials) {
         ASSERT_EQ(simd_level(), level);
         SCOPED_TRACE(simd_level_name(level));
         PairBatch b = input;
-        evaluate_pairs(b, table.pairs.data(), materials == 1, dt);
+        evaluate_pairs(b, ContactLawTable(table), dt);
         ++levels;
         for (int e = 0; e < b.size; ++e) {
             const auto& p = materials == 1 ? table.pairs[0] : table.pairs[input.pair_index[e]];
@@ -143,6 +146,11 @@ TEST(PairBatch, HertzMindlinGivesTheScalarLawsBitsAtEveryLevel) {
 TEST(PairBatch, LinearSpringDashpotGivesTheScalarLawsBitsAtEveryLevel) {
     check_every_level<LinearSpringDashpot>(1);
     check_every_level<LinearSpringDashpot>(2);
+}
+
+TEST(PairBatch, HertzSjkrGivesTheScalarLawsBitsAtEveryLevel) {
+    check_every_level<HertzSjkr>(1);
+    check_every_level<HertzSjkr>(2);
 }
 
 TEST(PairBatch, ALowerLevelCanBeChosenButNotAHigherOne) {

@@ -48,7 +48,8 @@ struct Variant {
 
 cargo::ParticleCargo make_cargo(const Case& c, Variant variant) {
     dem::Material m;  // the benchmark material: E = 5 MPa, nu 0.3, e 0.5, mu 0.5
-    m.normal_stiffness = 2e4;
+    m.parameters<dem::LinearSpringDashpot>().normal_stiffness = 2e4;
+    m.parameters<dem::HertzSjkr>().cohesion_energy_density = 5e4;  // the cohesive law's cases
     m.rolling_friction = c.rolling_friction;
     const auto tank = geometry::make_box_tank(0.12, 0.06, 0.06, 1, 0.0);
     cargo::FillSpec fill;
@@ -60,8 +61,9 @@ cargo::ParticleCargo make_cargo(const Case& c, Variant variant) {
     auto particles = cargo::fill_lattice(tank, fill);
     if (c.two_materials) {
         dem::Material stiff = m;
-        stiff.young_modulus = 2e7;
-        stiff.normal_stiffness = 5e4;
+        stiff.parameters<dem::HertzMindlin>().young_modulus = 2e7;
+        stiff.parameters<dem::HertzSjkr>().young_modulus = 2e7;
+        stiff.parameters<dem::LinearSpringDashpot>().normal_stiffness = 5e4;
         stiff.friction = 0.3;
         stiff.restitution = 0.8;
         config.materials.push_back(stiff);
@@ -138,7 +140,8 @@ void expect_same_run(const Case& c, Variant reference, Variant fast, int fast_th
 const auto cases = testing::Values(
     Case{"hertz_mindlin", 0.0, 1}, Case{"hertz_mindlin", 0.0, 2}, Case{"hertz_mindlin", 0.05, 2},
     Case{"linear_spring_dashpot", 0.0, 2}, Case{"hertz_mindlin", 0.0, 2, true},
-    Case{"linear_spring_dashpot", 0.05, 1, true});
+    Case{"linear_spring_dashpot", 0.05, 1, true}, Case{"hertz_sjkr", 0.0, 2},
+    Case{"hertz_sjkr", 0.05, 1, true});
 
 class FusedStep : public testing::TestWithParam<Case> {};
 

@@ -98,9 +98,10 @@ TEST(LoadScenario, DemoBrakingScenarioLoads) {
     EXPECT_EQ(s.tank.compartments, 1);
     EXPECT_DOUBLE_EQ(*s.cargo.fill_fraction, 0.5);
     EXPECT_FALSE(s.cargo.mass);
-    EXPECT_EQ(s.cargo.granular.law, ContactLawKind::hertz_mindlin);
-    EXPECT_DOUBLE_EQ(s.cargo.granular.young_modulus, 5e6);
-    EXPECT_DOUBLE_EQ(s.cargo.granular.poisson_ratio, 0.3);
+    EXPECT_EQ(s.cargo.granular.law, "hertz_mindlin");
+    const auto& hertz = std::get<dem::HertzMindlin::Parameters>(s.cargo.granular.law_parameters);
+    EXPECT_DOUBLE_EQ(hertz.young_modulus, 5e6);
+    EXPECT_DOUBLE_EQ(hertz.poisson_ratio, 0.3);
     EXPECT_DOUBLE_EQ(s.cargo.granular.restitution, 0.5);
     EXPECT_DOUBLE_EQ(s.cargo.granular.friction, 0.5);
     EXPECT_DOUBLE_EQ(s.cargo.granular.density, 2500.0);

@@ -23,8 +23,8 @@ TEST_P(HertzImpact, PeakForceOverlapAndDurationMatchHertz) {
     const Alloy a = GetParam();
     const double radius = 0.1, speed = 0.2;
     dem::Material m;
-    m.young_modulus = a.young;
-    m.poisson_ratio = a.poisson;
+    m.parameters<dem::HertzMindlin>().young_modulus = a.young;
+    m.parameters<dem::HertzMindlin>().poisson_ratio = a.poisson;
     m.density = a.density;
     m.restitution = 1.0;
     m.friction = m.wall_friction = 0.0;

@@ -20,7 +20,7 @@ struct Motion {
 Motion on_incline(double theta, double mu, const char* law) {
     const double r = 0.01, g = standard_gravity;
     dem::Material m = test::linear_material(0.5, mu, 1e6);
-    m.young_modulus = 5e7;
+    m.parameters<dem::HertzMindlin>().young_modulus = 5e7;
     const Vec3 gravity(g * std::sin(theta), 0, -g * std::cos(theta));
     particles::ParticleSet set;
     const double sag = test::sphere_mass(r, m.density) * g * std::cos(theta) / 1e6;

@@ -25,7 +25,7 @@ Impact head_on(double e, const char* law, dem::Material m, double speed) {
     set.v[0] = Vec3(speed, 0, 0);
     set.v[1] = Vec3(-speed, 0, 0);
     const double m_eff = 0.5 * set.mass[0];
-    const auto pair = dem::LinearSpringDashpot::make_pair(m, m);
+    const auto pair = dem::make_pair<dem::LinearSpringDashpot>(m, m);
     const double tc = dem::LinearSpringDashpot::contact_time(pair, m_eff);
     const double dt = tc / 2000.0;
     auto cargo = test::make_box_cargo(Vec3(0.5, 0.5, 0.5), std::move(set), test::config_for(m, law), dt);
@@ -48,7 +48,7 @@ class Restitution : public ::testing::TestWithParam<double> {};
 TEST_P(Restitution, ReboundOverImpactSpeedAndContactTimeMatchTheOscillator) {
     const double e = GetParam();
     const dem::Material m = test::linear_material(e, 0.0);
-    const auto pair = dem::LinearSpringDashpot::make_pair(m, m);
+    const auto pair = dem::make_pair<dem::LinearSpringDashpot>(m, m);
     const double m_eff = 0.5 * test::sphere_mass(0.005, m.density);
     const double tc = dem::LinearSpringDashpot::contact_time(pair, m_eff);
     // the reference duration, written out: pi / (sqrt(k/m*) sqrt(1 - zeta^2))

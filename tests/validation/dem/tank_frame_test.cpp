@@ -31,7 +31,7 @@ struct WorldReference {
     Wrench wrench_tank;  // on the tank, about O, tank frame
 
     WorldReference(const geometry::TriangleMesh& mesh, const dem::Material& mat)
-        : tank(mesh), walls(mesh, 0.01), pair(Law::make_pair(mat, mat)), wall_pair(Law::make_wall_pair(mat)) {}
+        : tank(mesh), walls(mesh, 0.01), pair(dem::make_pair<Law>(mat, mat)), wall_pair(dem::make_wall_pair<Law>(mat)) {}
 
     void forces(const TankMotion& tm, const Vec3& gravity, double dt) {
         const std::size_t n = x.size();
@@ -52,7 +52,7 @@ struct WorldReference {
                 const double vn = v_rel.dot(normal);
                 const Vec3 vt = v_rel - vn * normal;
                 const double m_eff = m[i] * m[j] / (m[i] + m[j]);
-                const auto nl = Law::evaluate(pair, overlap, r[i] * r[j] / (r[i] + r[j]), m_eff, vn);
+                const auto nl = Law::evaluate(pair, {overlap, d.norm(), r[i], r[j], r[i] * r[j] / (r[i] + r[j]), m_eff, vn});
                 const Vec3 ft = dem::tangential_force(pair_spring.try_emplace(key, Vec3::Zero()).first->second, normal, vt, nl.kt, nl.ct, pair.mu, nl.normal_force, dt);
                 const Vec3 force = nl.normal_force * normal + ft;
                 f[i] += force, f[j] -= force;
@@ -72,7 +72,7 @@ struct WorldReference {
                 const Vec3 v_rel = v[i] - r[i] * w[i].cross(normal) - v_wall;
                 const double vn = v_rel.dot(normal);
                 const Vec3 vt = v_rel - vn * normal;
-                const auto nl = Law::evaluate(wall_pair, c[k].overlap, r[i], m[i], vn);
+                const auto nl = Law::evaluate(wall_pair, {c[k].overlap, r[i] - c[k].overlap, r[i], 0.0, r[i], m[i], vn});
                 const Vec3 ft = dem::tangential_force(wall_spring.try_emplace({i, c[k].feature}, Vec3::Zero()).first->second, normal, vt, nl.kt, nl.ct, wall_pair.mu, nl.normal_force, dt);
                 const Vec3 force = nl.normal_force * normal + ft;
                 f[i] += force;
