@@ -18,6 +18,8 @@ struct CouplingConfig {
     std::string token;                ///< tcp: shared token (required off loopback)
     double timeout = 30.0;            ///< tcp: reply timeout [s]
     bool rigid_split = true;          ///< vehicle carries the rigid equivalent (docs/cosim.md)
+
+    bool operator==(const CouplingConfig&) const = default;
 };
 
 /// Read [coupling] (all keys optional) from the parsed scenario `root` of `file`; an absent table

@@ -437,7 +437,10 @@ Scenario load_scenario(const std::filesystem::path& file) {
     if (motion) s.motion = read_motion(*motion);
 
     // the vehicle side, from the same parsed file: truck, manoeuvre, driver, coupling
-    if (s.has_vehicle) s.vehicle = read_vehicle_scenario(root, file, s.output);
+    if (s.has_vehicle) {
+        s.vehicle = read_vehicle_scenario(root, file, s.output);
+        s.vehicle->name = s.run.name;  // with its default, the file's stem (the vehicle reader's is "run")
+    }
     // a served cargo may have [coupling] (interval, token) without a vehicle of its own
     if (s.has_vehicle || top.has("coupling")) s.coupling = read_coupling(root, file);
     return s;

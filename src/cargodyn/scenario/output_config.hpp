@@ -14,6 +14,8 @@ struct OutputConfig {
     std::optional<double> samples_per_second;
     bool figures = true;               ///< PNG figures at the end of the run
     int csv_precision = 10;            ///< significant digits of every CSV file
+
+    bool operator==(const OutputConfig&) const = default;
 };
 
 /// Rows per second: the scenario's, else 1000 for a cargo alone (a sloshing period is ~1 s and

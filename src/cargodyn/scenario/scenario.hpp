@@ -23,6 +23,8 @@ struct RunConfig {
     double duration = 1.0;      ///< simulated time of the manoeuvre after settling [s]
     std::uint64_t seed = 1;     ///< seed of the lattice jitter
     int threads = 0;            ///< OpenMP threads; 0 = all cores
+
+    bool operator==(const RunConfig&) const = default;
 };
 
 enum class TankShape { box, cylinder, stl };
@@ -40,6 +42,8 @@ struct TankConfig {
     /// Reference point (centre of gravity of the tank) in mesh coordinates [m]; builders centre
     /// the tank on the origin, STL defaults to the centroid of the enclosed volume.
     std::optional<std::array<double, 3>> reference_point;
+
+    bool operator==(const TankConfig&) const = default;
 };
 
 enum class ContactLawKind { linear_spring_dashpot, hertz_mindlin };
@@ -59,6 +63,8 @@ struct GranularConfig {
     std::optional<double> time_step;  ///< [s]; derived from stiffness and mass when absent
     double time_step_safety = 0.1;    ///< fraction of the contact duration used as dt [-]
     double skin = 0.0;                ///< Verlet skin [m]; 0 = 0.4 radius
+
+    bool operator==(const GranularConfig&) const = default;
 };
 
 enum class KernelKind { wendland_c2, cubic_spline };
@@ -79,6 +85,8 @@ struct LiquidConfig {
     LiquidWall wall = LiquidWall::boundary_particles;
     double wall_stiffness_factor = 1.0;  ///< penalty: k = factor rho0 c0^2 dx [-]
     double wall_damping_ratio = 0.5;     ///< penalty: zeta [-]
+
+    bool operator==(const LiquidConfig&) const = default;
 };
 
 enum class CargoModelKind { granular, liquid, rigid };
@@ -94,6 +102,8 @@ struct CargoConfig {
     /// The particle model whose settled state defines the cargo: the model itself, or for a
     /// rigid cargo the table given ([cargo.granular] or [cargo.liquid]).
     CargoModelKind settles_as = CargoModelKind::granular;
+
+    bool operator==(const CargoConfig&) const = default;
 };
 
 struct SettlingConfig {
@@ -101,6 +111,8 @@ struct SettlingConfig {
     double energy_rate_threshold = 1e-3;  ///< stop when |dE_kin/dt| / (m g L) below this [1/s]
     double max_time = 5.0;             ///< [s]
     double min_time = 0.2;             ///< [s]
+
+    bool operator==(const SettlingConfig&) const = default;
 };
 
 enum class MotionKind { rest, constant_acceleration, sine, roll_sine, table };
@@ -115,6 +127,8 @@ struct MotionConfig {
     double roll_amplitude = 0.0;       ///< roll_sine [rad] (TOML: roll_amplitude_deg)
     std::array<double, 3> roll_axis_point{0, 0, 0};  ///< roll axis passes here, tank frame [m]
     std::filesystem::path table;       ///< CSV: t,x,y,z,roll,pitch,yaw
+
+    bool operator==(const MotionConfig&) const = default;
 };
 
 struct Scenario {

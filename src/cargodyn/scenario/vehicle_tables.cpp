@@ -184,6 +184,7 @@ VehicleScenario read_vehicle_scenario(const toml::table& root, const std::filesy
     const std::filesystem::path vehicle_file = v.path("file");
     if (!std::filesystem::exists(vehicle_file))
         v.fail("file", "an existing vehicle TOML file", "'" + vehicle_file.string() + "' (not found)");
+    s.vehicle_file = vehicle_file;
     s.truck = load_truck_parameters(vehicle_file);
     s.mjcf = v.optional_path("mjcf");
     if (s.mjcf && !std::filesystem::exists(*s.mjcf))

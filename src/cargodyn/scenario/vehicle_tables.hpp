@@ -21,6 +21,7 @@ vehicle::TruckParameters load_truck_parameters(const std::filesystem::path& file
 struct VehicleScenario {
     std::filesystem::path file;                  ///< the scenario file
     std::string name = "run";                    ///< [run] name
+    std::filesystem::path vehicle_file;          ///< [vehicle] file, the truck's parameters
     vehicle::TruckParameters truck;
     std::optional<std::filesystem::path> mjcf;   ///< user-edited MJCF replacing the generated one
     vehicle::ManoeuvreConfig manoeuvre;
