@@ -98,7 +98,7 @@ void write_summary(const scenario::Scenario& s, const cargo::SettlingFacts& sett
     o["cargo_weight_N"] = mass * standard_gravity;
     peaks.add_to(o);
     cargo.add_summary_tail(o);
-    o["provenance"] = provenance(s.run.threads);
+    o["provenance"] = provenance(s);
     io::write_json_file(file, o);
 }
 

@@ -36,10 +36,12 @@ void require_cargo_run(const scenario::Scenario& s) {
             s.file.string()));
 }
 
-/// Run `body` in a fresh run directory; on a simulation failure keep the folder as .failed.
+/// Run `body` in a fresh run directory that starts with the scenario as it was read; on a
+/// simulation failure keep the folder as .failed.
 template <class Body>
-void in_run_directory(const std::filesystem::path& out, Body&& body) {
+void in_run_directory(const scenario::Scenario& s, const std::filesystem::path& out, Body&& body) {
     io::RunDirectory dir(out);
+    write_resolved_scenario(s, dir.temporary());
     try {
         body(dir);
     } catch (const SimulationError& e) {
@@ -76,7 +78,7 @@ int settle(const std::filesystem::path& file, const std::filesystem::path& out,
            const CommonOptions& options) {
     const auto s = load(file, options);
     require_cargo_run(s);
-    in_run_directory(out, [&](io::RunDirectory& dir) {
+    in_run_directory(s, out, [&](io::RunDirectory& dir) {
         auto settled = setup::make_settled_cargo(s, options.quiet);
         write_settled_state(s, settled, dir);
     });
@@ -88,15 +90,15 @@ int run(const std::filesystem::path& file, const std::filesystem::path& out,
         const CommonOptions& options) {
     const auto s = load(file, options);
     if (s.has_vehicle && !s.has_cargo) {  // the truck alone, with its rigid cargo
-        in_run_directory(out, [&](io::RunDirectory& dir) {
-            scenario::run_vehicle_scenario(*s.vehicle, dir.temporary(), options.quiet, provenance_json(s.run.threads));
+        in_run_directory(s, out, [&](io::RunDirectory& dir) {
+            scenario::run_vehicle_scenario(*s.vehicle, dir.temporary(), options.quiet, provenance_json(s));
         });
         if (!options.quiet) fmt::print("results in {}\n", out.string());
         return 0;
     }
     if (s.has_vehicle) {  // the truck with its cargo, whichever model it is
         CoupledReport coupled;
-        in_run_directory(out, [&](io::RunDirectory& dir) { coupled = run_coupled(s, dir, options.quiet); });
+        in_run_directory(s, out, [&](io::RunDirectory& dir) { coupled = run_coupled(s, dir, options.quiet); });
         if (!options.quiet)
             fmt::print("{} exchange intervals in {:.1f} s (cargo {:.1f} s, coupling {:.2f} s); results in {}\n",
                        coupled.intervals, coupled.wall_seconds, coupled.cargo_seconds,
@@ -104,7 +106,7 @@ int run(const std::filesystem::path& file, const std::filesystem::path& out,
         return 0;
     }
     RunReport report;
-    in_run_directory(out, [&](io::RunDirectory& dir) {
+    in_run_directory(s, out, [&](io::RunDirectory& dir) {
         auto settled = setup::make_settled_cargo(s, options.quiet);
         write_settled_state(s, settled, dir);
         const auto facts = settled.facts;

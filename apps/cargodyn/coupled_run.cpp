@@ -144,7 +144,7 @@ CoupledReport run_coupled(const scenario::Scenario& s, io::RunDirectory& dir, bo
     report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     scenario::write_vehicle_timeseries(result, dir.path("timeseries.csv"), vehicle.csv_precision);
-    scenario::write_vehicle_summary(vehicle, result, dir.path("summary.json"), provenance_json(s.run.threads));
+    scenario::write_vehicle_summary(vehicle, result, dir.path("summary.json"), provenance_json(s));
     write_cosim_json(report, properties, s.cargo.model, coupling, result.summary.duration, dir.path("cosim.json"));
     if (vehicle.figures) scenario::plot_vehicle_figures(dir.temporary(), quiet);
     return report;
