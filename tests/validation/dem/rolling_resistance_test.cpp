@@ -11,7 +11,8 @@
 // has decayed in the 0.1 s before the measurement); the clamp that keeps the torque from
 // reversing the spin within a step acts only within one step of standstill (at mu_r = 0.1 the
 // speed falls from 0.5 to 0.08 m/s by the end, some 0.1 s from it). Measured: a ratio of
-// 1.00000 to five digits for both laws. Negative control: mu_r = 0 keeps the speed (|a| below 0.1 % of the
+// 1.0000000 to seven digits for both laws and both coefficients (a constant torque and a
+// constant normal force: velocity Verlet integrates the constant deceleration exactly). Negative control: mu_r = 0 keeps the speed (|a| below 0.1 % of the
 // mu_r = 0.02 case; measured 0).
 #include "support/dem_scene.hpp"
 
@@ -19,6 +20,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace cargodyn {
 namespace {
@@ -70,7 +72,13 @@ TEST_P(RollingResistance, DeceleratesAtFiveSeventhsOfMuRollG) {
 
 INSTANTIATE_TEST_SUITE_P(Dem, RollingResistance,
                          ::testing::Values(Case{0.02, "linear_spring_dashpot"}, Case{0.1, "linear_spring_dashpot"},
-                                           Case{0.02, "hertz_mindlin"}, Case{0.1, "hertz_mindlin"}));
+                                           Case{0.02, "hertz_mindlin"}, Case{0.1, "hertz_mindlin"}),
+                         [](const auto& info) {  // "hertz_mindlin_mu_r_0_02"
+                             std::string name = std::string(info.param.law) + "_mu_r_" + std::to_string(info.param.mu_roll);
+                             name.erase(name.find_last_not_of('0') + 1);
+                             for (char& c : name) c = c == '.' ? '_' : c;
+                             return name;
+                         });
 
 // without rolling resistance nothing slows a sphere that rolls (the negative control)
 TEST(RollingResistanceControl, NoCoefficientNoDeceleration) {
