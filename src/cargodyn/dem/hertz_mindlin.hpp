@@ -18,6 +18,7 @@ struct HertzMindlin {
     struct Parameters {
         double young_modulus = 5e6;  ///< [Pa]
         double poisson_ratio = 0.3;  ///< [-]
+        bool operator==(const Parameters&) const = default;
     };
     static constexpr std::array<NumberParameter<Parameters>, 2> parameters = {{
         {.key = "young_modulus", .member = &Parameters::young_modulus, .unit = "Pa",

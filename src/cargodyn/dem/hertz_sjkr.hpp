@@ -20,6 +20,7 @@ struct HertzSjkr {
     /// Hertz-Mindlin's parameters and the cohesion energy density.
     struct Parameters : HertzMindlin::Parameters {
         double cohesion_energy_density = 0.0;  ///< k [J/m^3]
+        bool operator==(const Parameters&) const = default;
     };
     static constexpr std::array<NumberParameter<Parameters>, 3> parameters = {{
         {.key = "young_modulus", .member = &Parameters::young_modulus, .unit = "Pa",

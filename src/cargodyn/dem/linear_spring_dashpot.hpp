@@ -18,6 +18,7 @@ struct LinearSpringDashpot {
     struct Parameters {
         double normal_stiffness = 1e5;                  ///< k_n [N/m]
         double tangential_stiffness_ratio = 2.0 / 7.0;  ///< k_t / k_n [-]
+        bool operator==(const Parameters&) const = default;
     };
     static constexpr std::array<NumberParameter<Parameters>, 2> parameters = {{
         {.key = "normal_stiffness", .member = &Parameters::normal_stiffness, .unit = "N/m",

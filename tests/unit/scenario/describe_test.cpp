@@ -21,7 +21,7 @@ TEST(Describe, SummaryNamesTankCargoMotionAndDuration) {
     EXPECT_NE(text.find("duration 2 s"), std::string::npos) << text;
     EXPECT_NE(text.find("box 1 x 0.5 x 0.5 m, 1 compartment"), std::string::npos) << text;
     EXPECT_NE(text.find("fill fraction 0.5"), std::string::npos) << text;
-    EXPECT_NE(text.find("hertz_mindlin E 5e+06 Pa"), std::string::npos) << text;
+    EXPECT_NE(text.find("hertz_mindlin young_modulus 5e+06 Pa, poisson_ratio 0.3"), std::string::npos) << text;
     EXPECT_NE(text.find("constant_acceleration [-5, 0, 0] m/s^2"), std::string::npos) << text;
     EXPECT_NE(text.find("20 frames/s"), std::string::npos) << text;
 }

@@ -223,6 +223,21 @@ TEST_F(ScenarioFiles, KeyOfAnotherLawIsRejected) {
     EXPECT_TRUE(mentions(m, "law = \"hertz_mindlin\""));
 }
 
+TEST_F(ScenarioFiles, TheCohesiveLawReadsItsOwnParameters) {
+    const Scenario s = load_scenario(write("sjkr.toml", edited("law = \"hertz_mindlin\"", "law = \"hertz_sjkr\"\ncohesion_energy_density = 2e5")));
+    EXPECT_EQ(s.cargo.granular.law, "hertz_sjkr");
+    const auto& p = std::get<dem::HertzSjkr::Parameters>(s.cargo.granular.law_parameters);
+    EXPECT_DOUBLE_EQ(p.young_modulus, 5e6);
+    EXPECT_DOUBLE_EQ(p.cohesion_energy_density, 2e5);
+    // a key of the cohesive law in a cohesionless one is an error naming the law it belongs to
+    const std::string m = error_for(edited("young_modulus = 5e6", "young_modulus = 5e6\ncohesion_energy_density = 2e5"));
+    EXPECT_TRUE(mentions(m, "'cargo.granular.cohesion_energy_density'"));
+    EXPECT_TRUE(mentions(m, "law = \"hertz_sjkr\"")) << m;
+    // and the cohesive law requires it
+    const std::string missing = error_for(edited("law = \"hertz_mindlin\"", "law = \"hertz_sjkr\""));
+    EXPECT_TRUE(mentions(missing, "cohesion_energy_density")) << missing;
+}
+
 TEST_F(ScenarioFiles, UnknownTableListsTheValidOnes) {
     const std::string m = error_for(valid_text + "\n[extras]\nx = 1\n");
     EXPECT_TRUE(mentions(m, "bad.toml:22"));
