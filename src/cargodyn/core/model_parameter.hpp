@@ -5,6 +5,9 @@
 // anywhere else.
 #pragma once
 
+#include <array>
+#include <cstddef>
+
 namespace cargodyn {
 
 /// One parameter of a model's parameter struct `P`: its key in the scenario, the member it fills,
@@ -20,5 +23,11 @@ struct NumberParameter {
     bool max_open = false;  ///< the value must be < max
     bool required = false;
 };
+
+/// Calls f(declaration, value) for each parameter `declared` of `p`, in declaration order.
+template <class P, std::size_t N, class F>
+void for_each_parameter(const std::array<NumberParameter<P>, N>& declared, const P& p, F&& f) {
+    for (const NumberParameter<P>& d : declared) f(d, p.*d.member);
+}
 
 }  // namespace cargodyn

@@ -58,14 +58,19 @@ std::string liquid_text(const Scenario& scenario) {
         s += fmt::format(", about {:.0f} particles", n);
     s += fmt::format("\n          {} h/dx {}, c0 {} m/s, gamma {}, alpha {}, delta {}, nu {} m^2/s, "
                      "courant {}",
-                     l.kernel == KernelKind::cubic_spline ? "cubic_spline" : "wendland_c2",
+                     l.kernel,
                      l.smoothing_ratio, l.speed_of_sound, l.gamma, l.artificial_viscosity,
                      l.density_diffusion, l.kinematic_viscosity, l.courant);
-    if (l.wall == LiquidWall::penalty)
-        s += fmt::format("\n          penalty walls, stiffness factor {}, damping ratio {}",
-                         l.wall_stiffness_factor, l.wall_damping_ratio);
-    else
-        s += "\n          boundary-particle walls";
+    s += "\n          wall " + l.wall;
+    sph::with_wall_method(l.wall, [&]<class Method>() {
+        const char* separator = " ";
+        for_each_parameter(Method::parameters,
+                           std::get<typename Method::Parameters>(l.wall_parameters),
+                           [&](const auto& d, double value) {
+                               s += fmt::format("{}{} {:g}", separator, d.key, value);
+                               separator = ", ";
+                           });
+    });
     if (c.checkpoint) s += fmt::format("\n          checkpoint {}", c.checkpoint->string());
     return s;
 }
@@ -75,13 +80,13 @@ std::string liquid_text(const Scenario& scenario) {
 std::string law_text(const GranularConfig& g) {
     std::string s = g.law;
     dem::with_contact_law(g.law, [&]<class Law>() {
-        const auto& p = std::get<typename Law::Parameters>(g.law_parameters);
         const char* separator = " ";
-        for (const auto& d : Law::parameters) {
-            s += fmt::format("{}{} {:g}{}{}", separator, d.key, p.*d.member, *d.unit ? " " : "",
-                             d.unit);
-            separator = ", ";
-        }
+        for_each_parameter(Law::parameters, std::get<typename Law::Parameters>(g.law_parameters),
+                           [&](const auto& d, double value) {
+                               s += fmt::format("{}{} {:g}{}{}", separator, d.key, value,
+                                                *d.unit ? " " : "", d.unit);
+                               separator = ", ";
+                           });
     });
     return s;
 }

@@ -217,13 +217,13 @@ GranularConfig read_granular(TableReader r, double smallest_dimension) {
 
 /// `smallest_dimension` of the tank [m] bounds the spacing (0: not checked).
 LiquidConfig read_liquid(TableReader r, double smallest_dimension) {
-    static const std::vector<KindKeys> walls = {
-        {"boundary_particles", {}},
-        {"penalty", {"wall_stiffness_factor", "wall_damping_ratio"}},
-    };
+    // each wall method's keys, from its leaf's declaration
+    std::vector<KindKeys> walls;
+    sph::WallMethods::for_each(
+        [&]<class Method>() { walls.push_back({std::string(Method::keyword), keys_of(Method::parameters)}); });
     LiquidConfig l;
-    const std::string wall = r.keyword("wall", "boundary_particles", kinds_of(walls));
-    check_kind_keys(r, "wall", wall, walls,
+    l.wall = r.keyword("wall", l.wall, kinds_of(walls));
+    check_kind_keys(r, "wall", l.wall, walls,
                     {"wall", "spacing", "density", "speed_of_sound", "gamma", "kernel",
                      "smoothing_ratio", "artificial_viscosity", "density_diffusion",
                      "kinematic_viscosity", "courant"});
@@ -241,9 +241,8 @@ LiquidConfig read_liquid(TableReader r, double smallest_dimension) {
     l.gamma = r.number("gamma", l.gamma, {1.0, 1e300, false, false, ""});
 
     // kernel and the SPH terms
-    const std::string kernel =
-        r.keyword("kernel", "wendland_c2", {"wendland_c2", "cubic_spline"});
-    l.kernel = kernel == "cubic_spline" ? KernelKind::cubic_spline : KernelKind::wendland_c2;
+    const auto kernels = sph::kernel_keywords();
+    l.kernel = r.keyword("kernel", l.kernel, std::vector<std::string>(kernels.begin(), kernels.end()));
     l.smoothing_ratio = r.number("smoothing_ratio", l.smoothing_ratio, Range::closed(1.0, 2.5));
     l.artificial_viscosity =
         r.number("artificial_viscosity", l.artificial_viscosity, Range::non_negative());
@@ -253,16 +252,11 @@ LiquidConfig read_liquid(TableReader r, double smallest_dimension) {
         r.number("kinematic_viscosity", l.kinematic_viscosity, Range::non_negative("m^2/s"));
     l.courant = r.number("courant", l.courant, {0.0, 0.5, true, false, ""});
 
-    // walls
-    if (wall == "penalty") {
-        l.wall = LiquidWall::penalty;
-        l.wall_stiffness_factor =
-            r.number("wall_stiffness_factor", l.wall_stiffness_factor, Range::positive());
-        l.wall_damping_ratio =
-            r.number("wall_damping_ratio", l.wall_damping_ratio, Range::non_negative());
-    } else {
-        l.wall = LiquidWall::boundary_particles;
-    }
+    // the wall method's own parameters
+    sph::with_wall_method(l.wall, [&]<class Method>() {
+        read_parameters(r, Method::parameters,
+                        std::get<typename Method::Parameters>(l.wall_parameters));
+    });
     r.finish();
     return l;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "cargodyn/dem/contact_law.hpp"
+#include "cargodyn/sph/wall_method.hpp"
 #include "cargodyn/scenario/coupling_config.hpp"
 #include "cargodyn/scenario/output_config.hpp"
 #include "cargodyn/scenario/vehicle_tables.hpp"
@@ -64,8 +65,6 @@ struct GranularConfig {
     bool operator==(const GranularConfig&) const = default;
 };
 
-enum class KernelKind { wendland_c2, cubic_spline };
-enum class LiquidWall { boundary_particles, penalty };
 
 /// [cargo.liquid]: weakly compressible SPH (docs/models/sph.md, table 1).
 struct LiquidConfig {
@@ -73,15 +72,15 @@ struct LiquidConfig {
     double density = 1000.0;             ///< reference density rho0 [kg/m^3]
     double speed_of_sound = 20.0;        ///< c0, at least 10x the largest flow speed [m/s]
     double gamma = 7.0;                  ///< Tait exponent [-]
-    KernelKind kernel = KernelKind::wendland_c2;
+    std::string kernel = "wendland_c2";  ///< a keyword of sph::kernel_keywords()
     double smoothing_ratio = 1.5;        ///< h / dx [-]
     double artificial_viscosity = 0.02;  ///< Monaghan alpha [-]
     double density_diffusion = 0.1;      ///< delta-SPH delta, 0 = off [-]
     double kinematic_viscosity = 0.0;    ///< laminar nu, 0 = off [m^2/s]
     double courant = 0.3;                ///< step-size factor C [-]
-    LiquidWall wall = LiquidWall::boundary_particles;
-    double wall_stiffness_factor = 1.0;  ///< penalty: k = factor rho0 c0^2 dx [-]
-    double wall_damping_ratio = 0.5;     ///< penalty: zeta [-]
+    std::string wall = "boundary_particles";  ///< a keyword of sph::wall_method_keywords()
+    /// The wall method's own parameters, as its leaf declares them (the others are left unread).
+    sph::WallMethods::ParameterSet wall_parameters;
 
     bool operator==(const LiquidConfig&) const = default;
 };

@@ -128,8 +128,8 @@ void write_granular(TomlText& t, const GranularConfig& g) {
     // the law and its own parameters, as its leaf declares them
     t.key("law", g.law);
     dem::with_contact_law(g.law, [&]<class Law>() {
-        const auto& p = std::get<typename Law::Parameters>(g.law_parameters);
-        for (const auto& d : Law::parameters) t.key(d.key, p.*d.member);
+        for_each_parameter(Law::parameters, std::get<typename Law::Parameters>(g.law_parameters),
+                           [&](const auto& d, double value) { t.key(d.key, value); });
     });
     if (g.time_step)
         t.key("time_step", *g.time_step);
@@ -145,19 +145,19 @@ void write_liquid(TomlText& t, const LiquidConfig& l) {
     t.key("density", l.density);
     t.key("speed_of_sound", l.speed_of_sound);
     t.key("gamma", l.gamma);
-    t.key("kernel", l.kernel == KernelKind::cubic_spline ? "cubic_spline" : "wendland_c2");
+    t.key("kernel", l.kernel);
     t.key("smoothing_ratio", l.smoothing_ratio);
     t.key("artificial_viscosity", l.artificial_viscosity);
     t.key("density_diffusion", l.density_diffusion);
     t.key("kinematic_viscosity", l.kinematic_viscosity);
     t.key("courant", l.courant);
-    if (l.wall == LiquidWall::penalty) {
-        t.key("wall", "penalty");
-        t.key("wall_stiffness_factor", l.wall_stiffness_factor);
-        t.key("wall_damping_ratio", l.wall_damping_ratio);
-    } else {
-        t.key("wall", "boundary_particles");
-    }
+    // the wall method and its own parameters, as its leaf declares them
+    t.key("wall", l.wall);
+    sph::with_wall_method(l.wall, [&]<class Method>() {
+        for_each_parameter(Method::parameters,
+                           std::get<typename Method::Parameters>(l.wall_parameters),
+                           [&](const auto& d, double value) { t.key(d.key, value); });
+    });
 }
 
 void write_cargo(TomlText& t, const CargoConfig& c) {

@@ -83,16 +83,13 @@ sph::SphConfig make_sph_config(const scenario::LiquidConfig& l) {
     c.speed_of_sound = l.speed_of_sound;
     c.gamma = l.gamma;
     c.smoothing_ratio = l.smoothing_ratio;
-    c.kernel = std::string(l.kernel == scenario::KernelKind::cubic_spline ? sph::CubicSpline::keyword
-                                                                          : sph::WendlandC2::keyword);
+    c.kernel = l.kernel;
     c.artificial_viscosity = l.artificial_viscosity;
     c.kinematic_viscosity = l.kinematic_viscosity;
     c.density_diffusion = l.density_diffusion;
     c.courant = l.courant;
-    c.wall = std::string(l.wall == scenario::LiquidWall::penalty ? sph::PenaltyWall::keyword
-                                                                 : sph::BoundaryParticles::keyword);
-    c.wall_stiffness_factor = l.wall_stiffness_factor;
-    c.wall_damping_ratio = l.wall_damping_ratio;
+    c.wall = l.wall;
+    c.wall_parameters = l.wall_parameters;
     return c;
 }
 
@@ -156,8 +153,19 @@ std::uint64_t tank_hash(const Scenario& s) {
 std::string law_parameters_text(const scenario::GranularConfig& g) {
     std::string text = g.law;
     dem::with_contact_law(g.law, [&]<class Law>() {
-        const auto& p = std::get<typename Law::Parameters>(g.law_parameters);
-        for (const auto& d : Law::parameters) text += fmt::format(" {}={}", d.key, p.*d.member);
+        for_each_parameter(Law::parameters, std::get<typename Law::Parameters>(g.law_parameters),
+                           [&](const auto& d, double v) { text += fmt::format(" {}={}", d.key, v); });
+    });
+    return text;
+}
+
+/// The wall method and its own parameters, every digit.
+std::string wall_text(const scenario::LiquidConfig& l) {
+    std::string text = l.wall;
+    sph::with_wall_method(l.wall, [&]<class Method>() {
+        for_each_parameter(Method::parameters,
+                           std::get<typename Method::Parameters>(l.wall_parameters),
+                           [&](const auto& d, double v) { text += fmt::format(" {}={}", d.key, v); });
     });
     return text;
 }
@@ -179,11 +187,10 @@ std::string fingerprint(const Scenario& s) {
         const auto& l = s.cargo.liquid;
         return fmt::format(
             "{}; cargo liquid fill={} mass={}; sph dx={} rho={} c0={} gamma={} kernel={} h/dx={} "
-            "alpha={} delta={} nu={} C={} wall={} kw={} zw={}; {}",
+            "alpha={} delta={} nu={} C={} wall={}; {}",
             tank, s.cargo.fill_fraction.value_or(-1), s.cargo.mass.value_or(-1), l.spacing, l.density,
-            l.speed_of_sound, l.gamma, static_cast<int>(l.kernel), l.smoothing_ratio, l.artificial_viscosity,
-            l.density_diffusion, l.kinematic_viscosity, l.courant, static_cast<int>(l.wall),
-            l.wall_stiffness_factor, l.wall_damping_ratio, settling);
+            l.speed_of_sound, l.gamma, l.kernel, l.smoothing_ratio, l.artificial_viscosity,
+            l.density_diffusion, l.kinematic_viscosity, l.courant, wall_text(l), settling);
     }
     const auto& g = s.cargo.granular;
     // the skin sets when the neighbour lists are rebuilt, and with them the particles' order

@@ -4,9 +4,11 @@
 // the fluid each evaluation. Reference: docs/models/sph.md, "Walls".
 #pragma once
 
+#include "cargodyn/core/model_parameter.hpp"
 #include "cargodyn/core/types.hpp"
 #include "cargodyn/geometry/triangle_mesh.hpp"
 
+#include <array>
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -16,6 +18,11 @@ namespace cargodyn::sph {
 /// Positions of the boundary particles and the compartment each belongs to.
 struct BoundaryParticles {
     static constexpr std::string_view keyword = "boundary_particles";  ///< wall = "..."
+    /// The method has no scenario parameters of its own (its backstop takes the penalty's).
+    struct Parameters {
+        bool operator==(const Parameters&) const = default;
+    };
+    static constexpr std::array<NumberParameter<Parameters>, 0> parameters{};
 
     std::vector<Vec3> x;                ///< [m, tank frame], static in the tank frame
     std::vector<std::uint16_t> region;  ///< compartment (mesh region) index

@@ -5,7 +5,10 @@
 // Reference: docs/models/sph.md, eqs. W1-W3.
 #pragma once
 
+#include "cargodyn/core/model_parameter.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string_view>
 
@@ -14,6 +17,18 @@ namespace cargodyn::sph {
 /// Normal force of a wall on one fluid particle: F = max(0, k delta - c v_n).
 struct PenaltyWall {
     static constexpr std::string_view keyword = "penalty";
+
+    /// The method's scenario parameters (also those of the backstop behind boundary particles).
+    struct Parameters {
+        double wall_stiffness_factor = 1.0;  ///< k = factor rho0 c0^2 dx [-]
+        double wall_damping_ratio = 0.5;     ///< zeta of the wall spring-dashpot [-]
+        bool operator==(const Parameters&) const = default;
+    };
+    static constexpr std::array<NumberParameter<Parameters>, 2> parameters = {{
+        {.key = "wall_stiffness_factor", .member = &Parameters::wall_stiffness_factor},
+        {.key = "wall_damping_ratio", .member = &Parameters::wall_damping_ratio,
+         .min_open = false},
+    }};
 
     double radius;     ///< contact radius of a fluid particle, dx / 2 [m]
     double stiffness;  ///< k [N/m]

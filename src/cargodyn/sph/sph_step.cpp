@@ -4,6 +4,7 @@
 #include "cargodyn/sph/boundary_particles.hpp"
 
 #include <fmt/core.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
@@ -44,14 +45,15 @@ void SphConfig::validate() const {
     require(density_diffusion >= 0.0 && density_diffusion <= 1.0, "density_diffusion",
             density_diffusion, "in [0, 1]");
     require(courant > 0.0 && courant <= 0.5, "courant", courant, "in (0, 0.5]");
-    require(wall_stiffness_factor > 0.0, "wall_stiffness_factor", wall_stiffness_factor, "> 0");
-    require(wall_damping_ratio >= 0.0, "wall_damping_ratio", wall_damping_ratio, ">= 0");
+    require(penalty().wall_stiffness_factor > 0.0, "wall_stiffness_factor",
+            penalty().wall_stiffness_factor, "> 0");
+    require(penalty().wall_damping_ratio >= 0.0, "wall_damping_ratio",
+            penalty().wall_damping_ratio, ">= 0");
     require(skin_fraction > 0.0 && skin_fraction <= 1.0, "skin_fraction", skin_fraction,
             "in (0, 1]");
-    if (wall != PenaltyWall::keyword && wall != BoundaryParticles::keyword)
-        throw SimulationError(fmt::format(
-            "SPH: unknown wall method '{}', expected '{}' or '{}'", wall,
-            BoundaryParticles::keyword, PenaltyWall::keyword));
+    if (!with_wall_method(wall, []<class>() {}))
+        throw SimulationError(fmt::format("SPH: unknown wall method '{}', expected one of: {}",
+                                          wall, fmt::join(wall_method_keywords(), ", ")));
 }
 
 namespace {
@@ -99,7 +101,8 @@ SphStep::SphStep(const SphConfig& config, const geometry::TriangleMesh& mesh)
       kernel_(make_kernel(config.kernel, config.smoothing_length())),
       eos_{config.density, config.speed_of_sound, config.gamma},
       wall_(PenaltyWall::make(config.spacing, config.density, config.speed_of_sound,
-                              config.wall_stiffness_factor, config.wall_damping_ratio)),
+                              config.penalty().wall_stiffness_factor,
+                              config.penalty().wall_damping_ratio)),
       particles_wall_(config.wall == BoundaryParticles::keyword),
       // with boundary particles the penalty is a backstop at a quarter spacing that stops a fast
       // particle from crossing the wall

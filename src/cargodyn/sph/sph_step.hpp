@@ -28,6 +28,7 @@
 #include "cargodyn/sph/fluid_state.hpp"
 #include "cargodyn/sph/kernel.hpp"
 #include "cargodyn/sph/penalty_wall.hpp"
+#include "cargodyn/sph/wall_method.hpp"
 #include "cargodyn/sph/tait_equation.hpp"
 
 #include <array>
@@ -53,11 +54,15 @@ struct SphConfig {
     double kinematic_viscosity = 0.0;    ///< laminar nu (Morris 1997), 0 = off [m^2/s]
     double density_diffusion = 0.1;      ///< delta-SPH coefficient delta, 0 = off [-]
     double courant = 0.3;                ///< C in dt = C min(dt_f, dt_cv, dt_nu) [-]; Monaghan 1994
-    /// Wall method: "boundary_particles" (Adami et al. 2012, the default chosen by validation,
-    /// sph.md, "Walls") or "penalty" (particle-mesh penalty force, as for DEM).
+    /// Wall method, a keyword of wall_method_keywords(): "boundary_particles" (Adami et al.
+    /// 2012, the default chosen by validation, sph.md, "Walls") or "penalty" (particle-mesh
+    /// penalty force, as for DEM).
     std::string wall = std::string(BoundaryParticles::keyword);
-    double wall_stiffness_factor = 1.0;  ///< k = factor rho0 c0^2 dx [-]
-    double wall_damping_ratio = 0.5;     ///< zeta of the wall spring-dashpot [-]
+    WallMethods::ParameterSet wall_parameters;  ///< each method's own (the run's reads its own)
+    /// The penalty's parameters: the penalty method's, and the backstop's behind boundary particles.
+    const PenaltyWall::Parameters& penalty() const {
+        return std::get<PenaltyWall::Parameters>(wall_parameters);
+    }
     double skin_fraction = 0.2;          ///< Verlet skin / kernel support [-]
     double max_density_deviation = 0.3;  ///< stop when |rho / rho0 - 1| exceeds this [-]
     double domain_margin = 0.0;          ///< neighbour grid beyond the mesh bounds [m]; 0 = support

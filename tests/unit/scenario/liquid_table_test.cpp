@@ -72,8 +72,8 @@ TEST(LiquidTable, MinimalTableLoadsWithTheDocumentedDefaults) {
     EXPECT_EQ(l.spacing, 0.01);
     EXPECT_EQ(l.speed_of_sound, 10.0);
     EXPECT_EQ(l.density, 1000.0);
-    EXPECT_EQ(l.kernel, KernelKind::wendland_c2);
-    EXPECT_EQ(l.wall, LiquidWall::boundary_particles);
+    EXPECT_EQ(l.kernel, "wendland_c2");
+    EXPECT_EQ(l.wall, "boundary_particles");
     EXPECT_EQ(l.smoothing_ratio, 1.5);
     EXPECT_EQ(l.courant, 0.3);
 }
@@ -96,15 +96,16 @@ wall_damping_ratio = 0.3
     ASSERT_EQ(load_error(text, &s), "");
     const LiquidConfig& l = s.cargo.liquid;
     EXPECT_EQ(l.density, 998.0);
-    EXPECT_EQ(l.kernel, KernelKind::cubic_spline);
+    EXPECT_EQ(l.kernel, "cubic_spline");
     EXPECT_EQ(l.smoothing_ratio, 1.3);
     EXPECT_EQ(l.artificial_viscosity, 0.05);
     EXPECT_EQ(l.density_diffusion, 0.2);
     EXPECT_EQ(l.kinematic_viscosity, 1e-6);
     EXPECT_EQ(l.courant, 0.25);
-    EXPECT_EQ(l.wall, LiquidWall::penalty);
-    EXPECT_EQ(l.wall_stiffness_factor, 2.0);
-    EXPECT_EQ(l.wall_damping_ratio, 0.3);
+    EXPECT_EQ(l.wall, "penalty");
+    const auto& penalty = std::get<sph::PenaltyWall::Parameters>(l.wall_parameters);
+    EXPECT_EQ(penalty.wall_stiffness_factor, 2.0);
+    EXPECT_EQ(penalty.wall_damping_ratio, 0.3);
 }
 
 TEST(LiquidTable, MistakesNameFileLineKeyAndExpectation) {
