@@ -24,20 +24,8 @@ target_compile_definitions(cargodyn_vehicle_scenario PRIVATE
 add_executable(cargodyn_vehicle_run ${PROJECT_SOURCE_DIR}/tests/validation/vehicle/vehicle_run_main.cpp)
 target_link_libraries(cargodyn_vehicle_run PRIVATE cargodyn_vehicle_scenario)
 
-include(GoogleTest)
-function(cargodyn_vehicle_tests target folder label)
-  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${folder}/*_test.cpp)
-  if(NOT sources)
-    return()
-  endif()
-  add_executable(${target} ${sources})
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(${target} PRIVATE cargodyn_vehicle_scenario GTest::gtest_main)
-  target_compile_definitions(${target} PRIVATE CARGODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
-endfunction()
-cargodyn_vehicle_tests(test_unit_vehicle unit/vehicle unit)
-cargodyn_vehicle_tests(test_validation_vehicle validation/vehicle validation)
+# its tests (test_unit_vehicle, test_validation_vehicle) are registered in tests/CMakeLists.txt
+# with the other folders, so the *Long rule holds for them too
 
 # benchmark: vehicle alone, simulated seconds per wall-clock second
 if(EXISTS ${PROJECT_SOURCE_DIR}/bench/vehicle/vehicle_speed.cpp)
