@@ -10,9 +10,11 @@
 // The truck-alone scenarios and the demo (granular and its rigid twin) run here in full; the
 // paper's 7,600-sphere scenarios are checked by `make paper` (docs/results.md).
 #include "support/cli_runner.hpp"
+#include "support/measured.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -46,15 +48,20 @@ TEST_P(EquilibriumStart, EveryWheelCarriesItsStaticLoadBeforeTheManoeuvre) {
     ASSERT_EQ(fz_norm.size(), 4u) << line;
 
     int rows = 0;
+    double largest = 0.0;  // |F_z / F_z,static - 1|
     while (std::getline(csv, line)) {
         std::vector<double> v;
         std::istringstream fields(line);
         for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
         if (v[0] >= 0.5) break;
-        for (std::size_t k : fz_norm) EXPECT_NEAR(v[k], 1.0, 0.002) << names[k] << " at t = " << v[0] << " s";
+        for (std::size_t k : fz_norm) {
+            EXPECT_NEAR(v[k], 1.0, 0.002) << names[k] << " at t = " << v[0] << " s";
+            largest = std::max(largest, std::abs(v[k] - 1.0));
+        }
         ++rows;
     }
     EXPECT_GT(rows, 0);
+    test::record_measuredf("%s %.1g", GetParam(), largest);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, EquilibriumStart,

@@ -6,11 +6,12 @@
 #include "cargodyn/cargo/rigid_cargo_model.hpp"
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/geometry/tank_builders.hpp"
+#include "support/measured.hpp"
 
 #include <gtest/gtest.h>
 
 #include <bit>
-#include <cstdio>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 
@@ -167,8 +168,9 @@ TEST(GranularCargoModel, AtRestWeighsWhatItsRigidTwinWeighs) {
     const auto rest = [](double) { return TankMotion{}; };
     const CargoWrench w = particles.advance_to(0.1, rest);
     const CargoWrench r = twin.advance_to(0.1, rest);
-    std::printf("at rest: particles %.6g N, rigid twin %.6g N (%.2g)\n", w.world.force.z(), r.world.force.z(),
-                w.world.force.z() / r.world.force.z() - 1.0);
+    test::record_measuredf("at rest %.2f %% (particles %.6g N, rigid twin %.6g N)",
+                           100.0 * std::abs(w.world.force.z() / r.world.force.z() - 1.0),
+                           w.world.force.z(), r.world.force.z());
     EXPECT_NEAR(w.world.force.z(), r.world.force.z(), 5e-3 * std::abs(r.world.force.z()));
     EXPECT_NEAR(r.world.force.z(), -particles.properties().mass * standard_gravity, 1e-9);
 }

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/measured.hpp"
 #include "validation/cosim/cosim_scene.hpp"
 #include <bit>
 #include <cmath>
@@ -111,6 +112,9 @@ void expect_restart_bit_for_bit(int extra_steps) {
     EXPECT_TRUE(same_bits(result.summary.peak_pitch_angle, result_restarted.summary.peak_pitch_angle));
     // the part compared is not at rest: the truck is braking and the cargo surging
     EXPECT_LT(truck_end.qvel[0], truck_saved.qvel[0] - 0.5);
+    if (!::testing::Test::HasFailure())
+        test::record_measuredf("identical wrenches (%zu intervals), qpos, qvel and driver state",
+                               b.size());
 }
 
 TEST(CoupledCheckpoint, RestartOnAnExchangePointGivesTheUninterruptedRunBitForBit) {

@@ -24,6 +24,7 @@
 //   0.9 % and 0.8 %).
 #include <gtest/gtest.h>
 
+#include "support/measured.hpp"
 #include "validation/cosim/cosim_scene.hpp"
 #include <cmath>
 #include <cstdio>
@@ -112,6 +113,8 @@ TEST(Coupler, WholeWrenchExchangeConvergesFirstOrderInTheInterval) {
     EXPECT_NEAR(p.pitch, expected_order, tolerance);
     EXPECT_NEAR(p.speed, expected_order, tolerance);
     EXPECT_NEAR(p.front_load, expected_order, tolerance);
+    test::record_measuredf("pitch %.2f, speed %.2f, front axle load %.2f", p.pitch, p.speed,
+                           p.front_load);
 }
 
 TEST(Coupler, ConvergesFirstOrderInTheInterval) {
@@ -137,6 +140,11 @@ TEST(Coupler, ConvergesFirstOrderInTheInterval) {
     EXPECT_LT(whole.speed, speed_tolerance * braking.entry_speed);
     EXPECT_LT(whole.pitch, 0.02 * peak_pitch);
     EXPECT_LT(whole.front_load, 0.015 * static_front);
+    test::record_measuredf("pitch %.2f, speed %.2f, front axle load %.2f; over 1 s %.2g, %.1f %%, "
+                           "%.1f %%",
+                           early.pitch, early.speed, early.front_load,
+                           whole.speed / braking.entry_speed, 100.0 * whole.pitch / peak_pitch,
+                           100.0 * whole.front_load / static_front);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/measured.hpp"
 #include "validation/cosim/cosim_scene.hpp"
 #include <cstdio>
 #include <omp.h>
@@ -155,11 +156,12 @@ void expect_balance(double rolling_friction) {
             std::max(largest_inertial,
                      (b.predicted.force - properties.mass * Vec3(0, 0, -standard_gravity)).norm());
     }
-    std::printf(
-        "%zu particles, %.0f kg; largest |mean - predicted| %.3g N, %.3g N m; after the "
-        "averaging term %.3g M g, %.3g M g m; largest inertial force %.3g N\n",
-        static_cast<std::size_t>(properties.particles), properties.mass, largest_force,
-        largest_torque, largest_force_residual, largest_torque_residual, largest_inertial);
+    std::printf("%zu particles, %.0f kg; largest |mean - predicted| %.3g N, %.3g N m\n",
+                static_cast<std::size_t>(properties.particles), properties.mass, largest_force,
+                largest_torque);
+    test::record_measuredf("after the averaging term %.2g M g and %.2g M g m; largest inertial "
+                           "force %.3g kN",
+                           largest_force_residual, largest_torque_residual, 1e-3 * largest_inertial);
     EXPECT_LT(largest_force_residual, force_residual);
     EXPECT_LT(largest_torque_residual, torque_residual);
     // the tank decelerated the cargo: its momentum changed by more than a tenth of its weight

@@ -15,8 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/measured.hpp"
 #include "validation/cosim/cosim_scene.hpp"
-#include <cstdio>
 #include <omp.h>
 
 namespace cargodyn {
@@ -76,10 +76,9 @@ TEST_P(RigidEquivalence, BrakingMatchesTheTruckWithTheRigidTwin) {
     const Comparison d = compare(coupled.result, rigid);
     const double peak_pitch = largest_value(rigid, [](const auto& s) { return s.cardan.y(); });
     const double transfer = peak_load_transfer(rigid);
-    std::printf(
-        "split %d: speed %.3g m/s (of 20), pitch %.3g rad (peak %.3g), front %.3g N, "
-        "rear %.3g N (transfer %.3g N)\n",
-        rigid_split, d.speed, d.pitch, peak_pitch, d.front_load, d.rear_load, transfer);
+    test::record_measuredf("speed %.2g m/s, pitch %.2g rad (peak %.3g), front %.3g N, rear %.3g N "
+                           "(transfer %.3g kN)",
+                           d.speed, d.pitch, peak_pitch, d.front_load, d.rear_load, 1e-3 * transfer);
 
     EXPECT_LT(d.speed, speed_tolerance * braking.entry_speed);
     EXPECT_LT(d.pitch, relative_tolerance * peak_pitch);

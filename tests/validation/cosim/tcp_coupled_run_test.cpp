@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "unit/cosim/tcp_peers.hpp"
+#include "support/measured.hpp"
 #include "validation/cosim/cosim_scene.hpp"
 #include <bit>
 #include <cstdint>
@@ -82,6 +83,9 @@ TEST(CoupledRun, OverTcpEqualsInProcessBitForBit) {
     for (const auto& r : in_process.exchanges)
         largest_x = std::max(largest_x, std::abs(r.cargo.force.x()));
     EXPECT_GT(largest_x, 0.3 * local->properties().mass * standard_gravity);
+    test::record_measuredf("identical (%zu exchanges; largest F_x %.2g M g)",
+                           in_process.exchanges.size(),
+                           largest_x / (local->properties().mass * standard_gravity));
 }
 
 }  // namespace

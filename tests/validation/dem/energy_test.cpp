@@ -2,10 +2,10 @@
 // elastic) bounded. Reference: symplectic integrator, energy error O(dt^2) without drift.
 // Tolerance: drift below 0.1 % over 1e5 steps (issue 2).
 #include "support/dem_scene.hpp"
+#include "support/measured.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <random>
 
 namespace cargodyn {
@@ -52,8 +52,8 @@ TEST(Energy, NoDriftWithoutDampingAndFriction) {
         const double e = particles::kinetic_energy(cargo.particles()) + elastic_energy(cargo, kn);
         worst = std::max(worst, std::abs(e - e0) / e0);
     }
-    std::printf("measured: largest relative energy error %.3g over %zu steps, %zu list builds\n", worst,
-                cargo.steps_taken(), cargo.dem().neighbors().build_count());
+    test::record_measuredf("largest relative error %.2g over %zu steps (%zu list rebuilds)", worst,
+                           cargo.steps_taken(), cargo.dem().neighbors().build_count());
     EXPECT_GE(cargo.steps_taken(), 100000u);
     EXPECT_LT(worst, 1e-3);
     EXPECT_GT(cargo.dem().neighbors().build_count(), 10u) << "the list was rebuilt many times";

@@ -2,11 +2,11 @@
 // 2c): delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5), F_max = 4/3 E* sqrt(R*) delta_max^(3/2),
 // t_c = 2.9432 delta_max / v with E* = E / (1 - nu^2), R* = R, m* = m. Tolerance 2 % (issue 2).
 #include "support/dem_scene.hpp"
+#include "support/measured.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 
 namespace cargodyn {
 namespace {
@@ -56,10 +56,10 @@ TEST_P(HertzImpact, PeakForceOverlapAndDurationMatchHertz) {
         if (f > 0 && t_start < 0) t_start = cargo.time() - dt;  // contact began within the step
         if (f == 0 && t_start >= 0) t_end = cargo.time();
     }
-    std::printf("measured (%s): F_max %.5g N (Hertz %.5g), delta_max %.5g m (%.5g), t_c %.5g s "
-                "(%.5g), rebound %.5g of the impact speed\n",
-                a.name, peak_force, f_max, peak_overlap, delta_max, t_end - t_start, t_c,
-                cargo.particles().v[0].z() / speed);
+    test::record_measuredf("%s: F_max %.5g N (Hertz %.5g), δ_max %.4g µm (%.4g), t_c %.4g µs "
+                           "(%.4g), rebound %.4f",
+                           a.name, peak_force, f_max, 1e6 * peak_overlap, 1e6 * delta_max,
+                           1e6 * (t_end - t_start), 1e6 * t_c, cargo.particles().v[0].z() / speed);
     EXPECT_NEAR(peak_force, f_max, 0.02 * f_max) << a.name;
     EXPECT_NEAR(peak_overlap, delta_max, 0.02 * delta_max) << a.name;
     EXPECT_NEAR(t_end - t_start, t_c, 0.02 * t_c) << a.name;

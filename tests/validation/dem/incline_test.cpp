@@ -3,11 +3,11 @@
 // a = 5/7 g sin(theta); otherwise slides with a = g (sin(theta) - mu cos(theta)).
 // Tolerance 1 % on the acceleration (issue 2), measured after the contact transient.
 #include "support/dem_scene.hpp"
+#include "support/measured.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 
 namespace cargodyn {
 namespace {
@@ -51,10 +51,8 @@ TEST_P(Incline, RollsBelowTheLimitSlidesAbove) {
     const double expected = rolls ? 5.0 / 7.0 * g * std::sin(theta)
                                   : g * (std::sin(theta) - c.mu * std::cos(theta));
     const Motion got = on_incline(theta, c.mu, c.law);
-    std::printf("measured (%s, theta %g deg, mu %g, %s): acceleration %.5g m/s^2 (analytic %.5g, "
-                "ratio %.5f), contact-point slip speed %.3g m/s\n",
-                c.law, c.theta_deg, c.mu, rolls ? "rolls" : "slides", got.acceleration, expected,
-                got.acceleration / expected, got.slip_speed);
+    test::record_measuredf("%s %g°, %s: a / analytic %.5f, slip %.2g m/s", c.law, c.theta_deg,
+                           rolls ? "rolls" : "slides", got.acceleration / expected, got.slip_speed);
     EXPECT_NEAR(got.acceleration, expected, 0.01 * expected);
     if (rolls)
         EXPECT_LT(got.slip_speed, 1e-3) << "rolling without slip";

@@ -3,11 +3,11 @@
 // contact duration t_c = pi / (omega0 sqrt(1 - zeta^2)), omega0 = sqrt(k / m*), m* = m / 2.
 // Tolerance 1 % (issue 2); the time step is t_c / 2000 so step resolution is 0.05 %.
 #include "support/dem_scene.hpp"
+#include "support/measured.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 
 namespace cargodyn {
 namespace {
@@ -56,9 +56,8 @@ TEST_P(Restitution, ReboundOverImpactSpeedAndContactTimeMatchTheOscillator) {
     EXPECT_NEAR(tc, M_PI / (std::sqrt(1e5 / m_eff) * std::sqrt(1 - zeta * zeta)), 1e-12);
 
     const Impact got = head_on(e, "linear_spring_dashpot", m, 0.5);
-    std::printf("measured (e = %g): restitution %.5f (ratio %.5f), contact time %.5g s (oscillator "
-                "%.5g, ratio %.5f)\n",
-                e, got.restitution, got.restitution / e, got.contact_time, tc, got.contact_time / tc);
+    test::record_measuredf("e = %g: %.5f (ratio %.4f), t_c ratio %.4f", e, got.restitution,
+                           got.restitution / e, got.contact_time / tc);
     EXPECT_NEAR(got.restitution, e, 0.01 * e);
     EXPECT_NEAR(got.contact_time, tc, 0.01 * tc);
 }

@@ -6,11 +6,11 @@
 #include "cargodyn/cargo/lattice_fill.hpp"
 #include "cargodyn/cargo/prescribed_motion.hpp"
 #include "support/dem_scene.hpp"
+#include "support/measured.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include <cstdio>
 #include <map>
 
 namespace cargodyn {
@@ -49,12 +49,12 @@ TEST(SettledCargo, WrenchAtRestIsTheWeight) {
     ASSERT_GT(cargo.particles().size(), 500u);
     // average over 0.1 s at rest
     const Wrench w = cargo.advance(0.1, test::at_rest);
-    std::printf("measured: %zu particles, F = (%.3g, %.3g, %.6g) W, T = (%.3g, %.3g, %.3g) W L, "
-                "max overlap %.3g of the radius\n",
-                cargo.particles().size(), w.force.x() / weight, w.force.y() / weight,
-                w.force.z() / weight, w.torque.x() / (weight * length),
-                w.torque.y() / (weight * length), w.torque.z() / (weight * length),
-                cargo.dem().max_overlap() / 0.005);
+    test::record_measuredf("%zu particles: F = (%.2g, %.2g, %.6g) W, T = (%.2g, %.2g, %.2g) W L; "
+                           "max overlap %.2g %% of r",
+                           cargo.particles().size(), w.force.x() / weight, w.force.y() / weight,
+                           w.force.z() / weight, w.torque.x() / (weight * length),
+                           w.torque.y() / (weight * length), w.torque.z() / (weight * length),
+                           100.0 * cargo.dem().max_overlap() / 0.005);
     EXPECT_NEAR(w.force.z(), -weight, 0.005 * weight);
     EXPECT_NEAR(w.force.x(), 0.0, 0.005 * weight);
     EXPECT_NEAR(w.force.y(), 0.0, 0.005 * weight);
@@ -81,8 +81,9 @@ TEST(SettledCargo, SettledBedStaysStill) {
         moved = std::max(moved, d);
         mean += d / static_cast<double>(n);
     }
-    std::printf("settled bed over 0.2 s: mean displacement %.3g m, largest %.3g m, KE %.3g J\n", mean, moved,
-                particles::kinetic_energy(cargo.particles()));
+    test::record_measuredf("mean %.2g mm (%.2g %% of r), largest %.3g mm, KE %.2g J", 1e3 * mean,
+                           100.0 * mean / 0.005, 1e3 * moved,
+                           particles::kinetic_energy(cargo.particles()));
     EXPECT_LT(mean, 0.01 * 0.005);
 }
 
@@ -94,8 +95,8 @@ TEST(SettledCargo, ConstantDecelerationGivesMassTimesDeceleration) {
     const auto motion = [&](double t) { return braking->at(t); };
     cargo.advance(0.4, motion);  // transient: the bed shifts forward and settles
     const Wrench w = cargo.advance(0.6, motion);
-    std::printf("measured: F_x / (m a) = %.5f, F_z / (m g) = %.5f\n", w.force.x() / (mass * a),
-                -w.force.z() / (mass * standard_gravity));
+    test::record_measuredf("F_x / (m a) = %.5f, F_z / (m g) = %.5f", w.force.x() / (mass * a),
+                           -w.force.z() / (mass * standard_gravity));
     EXPECT_NEAR(w.force.x(), mass * a, 0.02 * mass * a);
     EXPECT_NEAR(w.force.z(), -mass * standard_gravity, 0.02 * mass * standard_gravity);
 }
@@ -113,6 +114,9 @@ TEST(SettledCargo, ThreadCountChangesNothing) {
     // two threads did run: shares crossed from one thread's block into the other's
     EXPECT_EQ(one.dem().cross_share_count(), 0u);
     EXPECT_GT(two.dem().cross_share_count(), 0u) << "the second run used one thread only";
+    test::record_measuredf("identical bits (%zu particles; %zu shares crossed threads at 2)",
+                           one.particles().size(),
+                           static_cast<std::size_t>(two.dem().cross_share_count()));
 }
 
 }  // namespace

@@ -8,10 +8,10 @@
 #include "cargodyn/cargo/prescribed_motion.hpp"
 #include "cargodyn/dem/tangential_spring.hpp"
 #include "support/dem_scene.hpp"
+#include "support/measured.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <map>
 
 namespace cargodyn {
@@ -155,9 +155,8 @@ TEST(TankFrame, EqualsWorldFrameReferenceUnderRollAndTranslation) {
             largest = std::max(largest, a.force.cwiseAbs().maxCoeff());
         }
     }
-    std::printf("measured: largest tank-frame minus world-frame wrench difference %.3g of the weight "
-                "(force, torque / 0.1 m), largest wall force %.3g of the weight\n",
-                worst / weight, largest / weight);
+    test::record_measuredf("largest difference %.2g of the weight (force, torque / 0.1 m); walls "
+                           "carried up to %.3g W", worst / weight, largest / weight);
     EXPECT_LT(worst, 0.001 * weight) << "weight " << weight;
     EXPECT_GT(largest, 0.9 * weight) << "the walls carried the cargo";
     EXPECT_EQ(tank_frame.dem().contact_count(), 6u) << "the stacks stood";

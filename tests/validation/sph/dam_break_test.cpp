@@ -7,9 +7,13 @@
 // 3.7 a). Earlier the experiment's gate removal delays the front: computed fronts lead there
 // (validation-data.md 2b; Colagrossi & Landrini 2003, J. Comput. Phys. 191:448, fig. 6), here by
 // 11.9 % at T = 1.19 and 10.6 % at T = 1.43, which the test records but does not hold to 10 %.
+#include "support/measured.hpp"
 #include "validation/sph/sph_scene.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
 
 namespace cargodyn {
 namespace {
@@ -37,18 +41,24 @@ TEST(SphDamBreak, FrontFollowsMartinMoyceWithinTenPercent) {
     const double table_t[] = {1.19, 1.43, 1.63, 1.83, 1.98, 2.20, 2.32, 2.51, 2.65, 2.83, 2.98};
     const double table_z[] = {1.44, 1.67, 1.89, 2.11, 2.33, 2.56, 2.78, 3.00, 3.22, 3.44, 3.67};
     constexpr int first_held = 2;  // T = 1.63
+    std::string held, early;  // Z / Z_exp - 1 [%], held to the tolerance and recorded only
     for (int k = 0; k < 11; ++k) {
         cargo.advance(table_t[k] / time_scale, test::at_rest);
         double front = -1e300;
         for (const Vec3& p : cargo.particles().x) front = std::max(front, p.x());
         const double z = (front + 0.5 * dx - wall) / a;
-        ::testing::Test::RecordProperty("Z_at_T_" + std::to_string(table_t[k]), std::to_string(z));
+        char lead[16];
+        std::snprintf(lead, sizeof lead, "%+.1f", 100.0 * (z / table_z[k] - 1.0));
+        std::string& list = k >= first_held ? held : early;
+        list += (list.empty() ? "" : ", ") + std::string(lead);
         if (k >= first_held)
             EXPECT_NEAR(z, table_z[k], tolerance * table_z[k]) << "T = " << table_t[k];
         // gate-removal lag of the experiment: the front may lead, but not trail
         else
             EXPECT_GT(z, (1.0 - tolerance) * table_z[k]) << "T = " << table_t[k];
     }
+    test::record_measuredf("Z / Z_exp - 1 from T = 1.63 to 2.98: %s %%; recorded only, T = 1.19 "
+                           "and 1.43: %s %%", held.c_str(), early.c_str());
 }
 
 }  // namespace

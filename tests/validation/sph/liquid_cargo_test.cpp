@@ -10,9 +10,13 @@
 // scale, so the test fails without it. advance() lands on t_end exactly (bitwise equality).
 #include "cargodyn/cargo/liquid_cargo.hpp"
 #include "cargodyn/geometry/tank_builders.hpp"
+#include "support/measured.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace cargodyn::sph {
 namespace {
@@ -42,6 +46,8 @@ TEST(SphStep, SameBitsForOneAndTwoThreads) {
     EXPECT_EQ(x[0], x[1]);
     EXPECT_EQ(w[0].force, w[1].force);
     EXPECT_EQ(w[0].torque, w[1].torque);
+    const bool same = x[0] == x[1] && w[0].force == w[1].force && w[0].torque == w[1].torque;
+    test::record_measured(same ? "identical" : "different bits");
 }
 
 TEST(SphStep, DensityDiffusionVanishesOnTheHydrostaticFill) {
@@ -58,7 +64,12 @@ TEST(SphStep, DensityDiffusionVanishesOnTheHydrostaticFill) {
     step.prime(fill.particles, fill.fluid, loads);
     const double scale = c.density * c.speed_of_sound / c.smoothing_length();
     // at rest the continuity term is zero, so the density rate is the diffusion alone
-    for (double d : step.density_rate()) EXPECT_NEAR(d, 0.0, 1e-9 * scale);
+    double largest = 0.0;
+    for (double d : step.density_rate()) {
+        EXPECT_NEAR(d, 0.0, 1e-9 * scale);
+        largest = std::max(largest, std::abs(d));
+    }
+    test::record_measuredf("largest rate %.2g of ρ₀ c₀ / h", largest / scale);
 }
 
 TEST(SphStep, AdvanceLandsOnTheIntervalEnd) {
@@ -74,6 +85,7 @@ TEST(SphStep, AdvanceLandsOnTheIntervalEnd) {
     EXPECT_LE(cargo.last_time_step(), cargo.sph().stable_time_step() * 1.5);
     cargo.advance(0.013, rest);  // shorter than one step
     EXPECT_EQ(cargo.time(), 0.013);
+    test::record_measured(cargo.time() == 0.013 ? "lands exactly" : "missed the end");
 }
 
 }  // namespace

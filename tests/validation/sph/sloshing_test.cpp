@@ -8,6 +8,7 @@
 // L = 0.4 m at dx = 2 cm (20 particles along), depths 0.1 m (kh = 0.79, 400 particles) and
 // 0.2 m (kh = 1.57, 800 particles), boundary-particle walls, c0 = 10 m/s. Measured here: +0.2 %
 // and -1.6 %; at dx = 1 cm the shallow case gives +0.4 % (the error is not the resolution's).
+#include "support/measured.hpp"
 #include "validation/sph/sph_scene.hpp"
 
 #include <gtest/gtest.h>
@@ -63,14 +64,14 @@ SloshResult slosh(double length, double depth, double dx, double periods) {
 TEST(SphSloshing, ShallowFirstModeFrequencyWithinThreePercent) {
     constexpr double tolerance = 0.03;
     const auto r = slosh(0.4, 0.1, 0.02, 2.0);
-    ::testing::Test::RecordProperty("frequency_over_theory", std::to_string(r.frequency / r.theory));
+    test::record_measuredf("f / f_theory = %.4f", r.frequency / r.theory);
     EXPECT_NEAR(r.frequency, r.theory, tolerance * r.theory);
 }
 
 TEST(SphSloshing, DeepFirstModeFrequencyWithinThreePercent) {
     constexpr double tolerance = 0.03;
     const auto r = slosh(0.4, 0.2, 0.02, 2.0);
-    ::testing::Test::RecordProperty("frequency_over_theory", std::to_string(r.frequency / r.theory));
+    test::record_measuredf("f / f_theory = %.4f", r.frequency / r.theory);
     EXPECT_NEAR(r.frequency, r.theory, tolerance * r.theory);
 }
 

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 
 #include "cargodyn/scenario/vehicle_tables.hpp"
+#include "support/measured.hpp"
 #include "cargodyn/vehicle/manoeuvre.hpp"
 #include "cargodyn/vehicle/similarity_tyre.hpp"
 
@@ -77,8 +77,8 @@ TEST(StraightBraking, MeanDecelerationEqualsBrakeTorqueOverRadiusAndMass) {
     const double rolling = p.front_axle.tyre.similarity.rolling_resistance * mass * g;
     const double expected = (brake_force + rolling) / (mass + rotating);
 
-    std::printf("measured: deceleration %.4g m/s^2, expected %.4g, ratio %.4f\n",
-                plateau.deceleration, expected, plateau.deceleration / expected);
+    test::record_measuredf("%.4g m/s^2 against %.4g (ratio %.4f)",
+                           plateau.deceleration, expected, plateau.deceleration / expected);
     EXPECT_NEAR(plateau.deceleration / expected, 1.0, tolerance)
         << "measured " << plateau.deceleration << " m/s^2, expected " << expected;
     EXPECT_TRUE(r.summary.stopped);
@@ -98,8 +98,8 @@ TEST(StraightBraking, DynamicLoadTransferEqualsMassTimesDecelerationTimesHeightO
         const Plateau plateau = constant_torque_phase(r, m, p.brakes.ramp_time);
         const double transfer = plateau.front_load - static_axle_loads(p)[0];
         const double expected = total_mass(p) * plateau.deceleration * plateau.cg_height / wheelbase(p);
-        std::printf("measured (load case %d): load transfer %.5g N, m a h / l %.5g N, ratio %.4f\n",
-                    load_case, transfer, expected, transfer / expected);
+        test::record_measuredf("LC%d %.5g N against %.5g N (%.4f)",
+                               load_case, transfer, expected, transfer / expected);
         EXPECT_NEAR(transfer / expected, 1.0, tolerance)
             << "load case " << load_case << ": " << transfer << " N vs " << expected << " N";
     }
@@ -125,9 +125,9 @@ TEST(StraightBraking, TorqueBeyondFrictionLimitLocksWheelsWithoutChatter) {
             ASSERT_LT(std::abs(s.wheels[i].relative_spin), 0.01) << wheel_names[i] << " at " << s.time;
         }
     }
-    std::printf("measured: first lock %.3f s front, %.3f s rear; mean deceleration %.3g g\n",
-                *r.summary.first_lock_time[0], *r.summary.first_lock_time[2],
-                r.summary.mean_deceleration / p.gravity);
+    test::record_measuredf("first lock %.3f s front, %.3f s rear; mean deceleration %.3g g",
+                           *r.summary.first_lock_time[0], *r.summary.first_lock_time[2],
+                           r.summary.mean_deceleration / p.gravity);
     // 2:1 front/rear torque against 42/58 axle loads: the front wheels lock first (sec. 2d)
     EXPECT_LT(*r.summary.first_lock_time[0], *r.summary.first_lock_time[2]);
     // sliding on all wheels: the deceleration is bounded by mu g
@@ -163,9 +163,9 @@ TEST(StraightBraking, TorqueBeyondFrictionLimitLocksWheelsWithoutChatter) {
     ASSERT_GT(n, 20) << "sliding phase too short";
     predicted /= n;
     const double sliding = (first->speed - last->speed) / (last->time - first->time);
-    std::printf("measured: sliding deceleration %.4f m/s^2, sum F_z s(mu) / m %.4f m/s^2 (ratio %.4f; "
-                "s = %.4f front, %.4f rear)\n",
-                sliding, predicted, sliding / predicted, s_front, s_rear);
+    test::record_measuredf("sliding %.4f m/s^2 against sum F_z s(mu) / m %.4f (ratio %.4f; "
+                           "s = %.4f front, %.4f rear)",
+                           sliding, predicted, sliding / predicted, s_front, s_rear);
     EXPECT_NEAR(sliding / predicted, 1.0, 0.01);
 }
 

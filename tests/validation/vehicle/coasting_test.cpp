@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 
 #include "cargodyn/scenario/vehicle_tables.hpp"
+#include "support/measured.hpp"
 #include "cargodyn/vehicle/truck.hpp"
 
 namespace cargodyn::vehicle {
@@ -39,7 +39,7 @@ TEST(Coasting, EnergyIsLostOnlyThroughRollingResistance) {
 
     const double loss = e0 - e1;
     ASSERT_GT(loss, 0.0);
-    std::printf("measured: energy loss / rolling-resistance work %.5f\n", loss / rolling_work);
+    test::record_measuredf("energy loss / rolling-resistance work %.5f", loss / rolling_work);
     EXPECT_NEAR(loss / rolling_work, 1.0, energy_tolerance)
         << "energy lost " << loss << " J, rolling-resistance work " << rolling_work << " J";
 
@@ -50,8 +50,8 @@ TEST(Coasting, EnergyIsLostOnlyThroughRollingResistance) {
     const double rotating = 2.0 * p.front_axle.tyre.spin_inertia / (rf * rf) +
                             2.0 * p.rear_axle.tyre.spin_inertia / (rr * rr);
     const double expected = p.front_axle.tyre.similarity.rolling_resistance * m * p.gravity / (m + rotating);
-    std::printf("measured: coast-down deceleration / analytic %.5f\n",
-                ((v0 - v1) / (t1 - t0)) / expected);
+    test::record_measuredf("coast-down deceleration / analytic %.5f",
+                           ((v0 - v1) / (t1 - t0)) / expected);
     EXPECT_NEAR(((v0 - v1) / (t1 - t0)) / expected, 1.0, deceleration_tolerance);
 }
 

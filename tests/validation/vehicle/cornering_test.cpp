@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 
 #include "cargodyn/scenario/vehicle_tables.hpp"
+#include "support/measured.hpp"
 #include "cargodyn/vehicle/similarity_tyre.hpp"
 #include "cargodyn/vehicle/truck.hpp"
 
@@ -63,8 +63,8 @@ TEST(SteadyStateCornering, SteeringAngleMatchesLinearSingleTrackModel) {
 
     ASSERT_GT(lateral_acceleration, 0.3);
     ASSERT_LT(lateral_acceleration, 1.0) << "low lateral acceleration (linear range)";
-    std::printf("measured: wheel angle %.5g rad, single-track %.5g rad, ratio %.4f (a_y %.3g m/s^2)\n",
-                wheel_angle, expected, wheel_angle / expected, lateral_acceleration);
+    test::record_measuredf("wheel angle %.5g rad against %.5g rad (%.4f) at a_y %.2g m/s^2",
+                           wheel_angle, expected, wheel_angle / expected, lateral_acceleration);
     EXPECT_NEAR(wheel_angle / expected, 1.0, tolerance)
         << "road-wheel angle " << wheel_angle << " rad, single-track " << expected << " rad (R = "
         << radius << " m, a_y = " << lateral_acceleration << " m/s^2)";

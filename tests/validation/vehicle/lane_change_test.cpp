@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 
 #include "cargodyn/scenario/vehicle_tables.hpp"
+#include "support/measured.hpp"
 #include "cargodyn/vehicle/manoeuvre.hpp"
 
 namespace cargodyn::vehicle {
@@ -17,9 +17,9 @@ TEST(DoubleLaneChange, RigidCargoAt15MetresPerSecondPassesAllGates) {
         CARGODYN_SOURCE_DIR "/scenarios/vehicle_lane_change_15_rigid.toml");
     ASSERT_DOUBLE_EQ(s.manoeuvre.entry_speed, 15.0);
     const ManoeuvreResult r = run_manoeuvre(s.truck, s.manoeuvre, s.driver);
-    std::printf("measured: gates %s, peak roll %.3g rad, peak LTR rear %.3g\n",
-                r.summary.gates_passed ? "passed" : "hit", r.summary.peak_roll_angle,
-                r.summary.peak_load_transfer_ratio[1]);
+    test::record_measuredf("gates %s; peak roll %.2g rad, peak rear LTR %.2g",
+                           r.summary.gates_passed ? "passed" : "hit", r.summary.peak_roll_angle,
+                           r.summary.peak_load_transfer_ratio[1]);
     EXPECT_TRUE(r.summary.gates_passed);
     EXPECT_TRUE(r.summary.gates_hit.empty()) << "hit: " << (r.summary.gates_hit.empty() ? "" : r.summary.gates_hit[0]);
     // the manoeuvre is a real one: the truck left the entry lane by the lane offset and leaned
@@ -37,8 +37,8 @@ TEST(DoubleLaneChange, DriverFollowsPathWithinHalfALaneAtEntry) {
     const ManoeuvreResult r = run_manoeuvre(s.truck, s.manoeuvre, s.driver);
     for (const Sample& x : r.samples)
         if (x.position.x() < 20.0) ASSERT_LT(std::abs(x.path_deviation), 0.05) << "t = " << x.time;
-    std::printf("measured: peak lateral deviation from the path %.3g m\n",
-                r.summary.peak_lateral_deviation);
+    test::record_measuredf("peak lateral deviation %.2g m",
+                           r.summary.peak_lateral_deviation);
     EXPECT_LT(r.summary.peak_lateral_deviation, 1.0);
 }
 
