@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test bench validate paper clean
+.PHONY: all deps configure build demo test bench validate validation-table paper clean
 
 all: build
 
@@ -34,6 +34,12 @@ bench: build
 
 validate: build
 	@cd $(BUILD) && ctest --output-on-failure -L validate_long
+
+# docs/validation.md's "measured" column and its "Measured on" paragraph, from a run of the
+# validation tests at this commit (several minutes on one thread; add the *Long suites with
+# make validation-table VALIDATION_TABLE_FLAGS=--long).
+validation-table: build
+	@/usr/bin/python3 scripts/validation-table --build $(BUILD) $(VALIDATION_TABLE_FLAGS)
 
 # The paper's manoeuvres, granular and rigid, with their comparisons (docs/results.md).
 paper: build

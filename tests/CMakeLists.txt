@@ -51,3 +51,11 @@ cargodyn_test_folder(unit/vehicle unit cargodyn_vehicle_scenario)
 cargodyn_test_folder(validation/vehicle validation cargodyn_vehicle_scenario)
 cargodyn_test_folder(integration integration cargodyn_scenario cargodyn_io ENVIRONMENT OMP_NUM_THREADS=1)
 
+# docs/validation.md names only tests that exist, every validation test has a row there, and every
+# one records its figure through test::record_measured (scripts/validation-table writes the page's
+# "measured" column from them); runs no test, only --gtest_list_tests and a read of the sources
+add_test(NAME ValidationTable.PageNamesTheTestsAndEveryTestRecordsItsFigure
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/validation-table --check
+                 --build ${CMAKE_BINARY_DIR})
+set_tests_properties(ValidationTable.PageNamesTheTestsAndEveryTestRecordsItsFigure
+                     PROPERTIES LABELS validation)
