@@ -9,9 +9,15 @@
 // than 0.1 dx (1 mm) over 0.5 s here and over 10 s in the long test (label validate_long). Mass
 // is conserved exactly: constant particle masses, no particle leaves the tank.
 // Speed of sound 10 m/s: compression rho0 g H / (rho0 c0^2) = 2 %.
+#include "support/measured.hpp"
 #include "validation/sph/sph_scene.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 namespace cargodyn {
 namespace {
@@ -49,7 +55,7 @@ TEST(SphHydrostatic, PressureFollowsDepthWithinTwoPercent) {
         worst = std::max(worst, std::abs(p[k] - expected) / bottom_pressure);
         EXPECT_NEAR(p[k], expected, tolerance * bottom_pressure) << "layer " << k << " z " << z;
     }
-    ::testing::Test::RecordProperty("worst_layer_error_of_rho0_g_H", std::to_string(worst));
+    test::record_measuredf("worst layer %.2f %% of ρ₀ g H", 100.0 * worst);
 }
 
 TEST(SphHydrostatic, WrenchEqualsWeightAndMassIsConserved) {
@@ -63,13 +69,16 @@ TEST(SphHydrostatic, WrenchEqualsWeightAndMassIsConserved) {
     EXPECT_NEAR(w.force.x(), 0.0, tolerance * weight);
     EXPECT_NEAR(w.force.y(), 0.0, tolerance * weight);
     for (int d = 0; d < 3; ++d) EXPECT_NEAR(w.torque[d], 0.0, tolerance * weight * size.x());
-    ::testing::Test::RecordProperty("force_z_over_weight", std::to_string(-w.force.z() / weight));
 
     // exactly: the same masses summed in the same order, and every particle still inside
     EXPECT_EQ(particles::total_mass(cargo.particles()), mass);
     EXPECT_EQ(cargo.particles().size(), count);
     for (const Vec3& p : cargo.particles().x)
         EXPECT_TRUE((p.cwiseAbs().array() < 0.5 * size.array()).all()) << p.transpose();
+    const bool exact =
+        particles::total_mass(cargo.particles()) == mass && cargo.particles().size() == count;
+    test::record_measuredf("F_z / W = %.6f; mass and count %s", -w.force.z() / weight,
+                           exact ? "exact" : "changed");
 }
 
 TEST(SphHydrostatic, FreeSurfaceDoesNotDriftOverHalfASecond) {
@@ -78,19 +87,37 @@ TEST(SphHydrostatic, FreeSurfaceDoesNotDriftOverHalfASecond) {
     const double before = test::top_of_liquid(cargo);
     cargo.advance(0.5, test::at_rest);
     EXPECT_NEAR(test::top_of_liquid(cargo), before, tolerance);
-    ::testing::Test::RecordProperty("surface_drift_m",
-                                    std::to_string(test::top_of_liquid(cargo) - before));
+    test::record_measuredf("%+.3f mm", 1e3 * (test::top_of_liquid(cargo) - before));
 }
 
-// Long (CTest label validate_long): the same claim over the 10 s.
+// The figure's data file: CARGODYN_FIGURE_DIR/<name> when that variable is set, else none
+// (docs/figures/ is drawn from it by tools/plot_surface_drift.py).
+std::ofstream figure_csv(const char* name) {
+    const char* dir = std::getenv("CARGODYN_FIGURE_DIR");
+    if (!dir || !*dir) return {};
+    std::ofstream out(std::filesystem::path(dir) / name);
+    if (!out) ADD_FAILURE() << "cannot write " << name << " in CARGODYN_FIGURE_DIR " << dir;
+    return out;
+}
+
+// Long (CTest label validate_long): the same claim over the 10 s, held at every 0.05 s.
 TEST(SphHydrostaticLong, FreeSurfaceDoesNotDriftOverTenSeconds) {
     constexpr double tolerance = 0.1 * dx;
+    constexpr double sample = 0.05;  // [s]
     auto cargo = settled();
     const double before = test::top_of_liquid(cargo);
-    for (int k = 1; k <= 10; ++k) {
-        cargo.advance(k, test::at_rest);
-        EXPECT_NEAR(test::top_of_liquid(cargo), before, tolerance) << "after " << k << " s";
+    std::ofstream csv = figure_csv("hydrostatic_surface_drift.csv");
+    if (csv.is_open()) csv << "time [s],highest particle centre minus start [mm]\n";
+    double worst = 0.0, worst_time = 0.0;
+    for (int k = 1; k <= 200; ++k) {
+        cargo.advance(k * sample, test::at_rest);
+        const double drift = test::top_of_liquid(cargo) - before;
+        if (csv.is_open()) csv << k * sample << ',' << 1e3 * drift << '\n';
+        if (std::abs(drift) > std::abs(worst)) worst = drift, worst_time = k * sample;
     }
+    EXPECT_LT(std::abs(worst), tolerance) << "at " << worst_time << " s";
+    test::record_measuredf("largest drift %+.3f mm (at %.2f s), %+.3f mm at 10 s", 1e3 * worst,
+                           worst_time, 1e3 * (test::top_of_liquid(cargo) - before));
 }
 
 }  // namespace
