@@ -101,6 +101,8 @@ std::ofstream figure_csv(const char* name) {
 }
 
 // Long (CTest label validate_long): the same claim over the 10 s, held at every 0.05 s.
+// Measured (18 December, 9fa95e0): largest drift -0.39 mm, at 10 s; flat to 6.5 s, then sinking
+// at about 0.1 mm/s (docs/figures/hydrostatic_surface_drift.png).
 TEST(SphHydrostaticLong, FreeSurfaceDoesNotDriftOverTenSeconds) {
     constexpr double tolerance = 0.1 * dx;
     constexpr double sample = 0.05;  // [s]
