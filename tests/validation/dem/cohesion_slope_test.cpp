@@ -13,6 +13,7 @@
 #include "cargodyn/dem/contact_law.hpp"
 
 #include "support/dem_scene.hpp"
+#include "support/measured.hpp"
 
 #include <gtest/gtest.h>
 
@@ -71,8 +72,8 @@ double collapse_slope(double k, double duration) {
 TEST(CohesionSlope, ACohesiveColumnStandsSteeperThanACohesionlessOne) {
     const double loose = collapse_slope(0.0, 1.0);
     const double cohesive = collapse_slope(2e5, 1.0);
-    std::printf("measured: final slope %.1f deg without cohesion, %.1f deg with k = 2e5 J/m^3\n",
-                loose, cohesive);
+    test::record_measuredf("final slope %.1f deg without cohesion, %.1f deg with k = 2e5 J/m^3",
+                           loose, cohesive);
     EXPECT_LT(loose, 25.0);
     EXPECT_GT(cohesive, loose + 15.0);
 }

@@ -15,6 +15,7 @@
 // constant normal force: velocity Verlet integrates the constant deceleration exactly). Negative control: mu_r = 0 keeps the speed (|a| below 0.1 % of the
 // mu_r = 0.02 case; measured 0).
 #include "support/dem_scene.hpp"
+#include "support/measured.hpp"
 
 #include <gtest/gtest.h>
 
@@ -63,9 +64,8 @@ TEST_P(RollingResistance, DeceleratesAtFiveSeventhsOfMuRollG) {
     const Case c = GetParam();
     const double expected = 5.0 / 7.0 * c.mu_roll * standard_gravity;
     const Rolling got = roll_on_floor(c.mu_roll, c.law);
-    std::printf("measured (%s, mu_r %g): deceleration %.6g m/s^2 (analytic 5/7 mu_r g = %.6g, ratio "
-                "%.7f), contact-point slip speed %.3g m/s\n",
-                c.law, c.mu_roll, got.deceleration, expected, got.deceleration / expected, got.slip_speed);
+    test::record_measuredf("%s, mu_r %g: a / (5/7 mu_r g) %.7f, slip %.2g m/s", c.law, c.mu_roll,
+                           got.deceleration / expected, got.slip_speed);
     EXPECT_NEAR(got.deceleration, expected, 1e-3 * expected);
     EXPECT_LT(got.slip_speed, 1e-3) << "rolling without slip";
 }
@@ -84,8 +84,8 @@ INSTANTIATE_TEST_SUITE_P(Dem, RollingResistance,
 TEST(RollingResistanceControl, NoCoefficientNoDeceleration) {
     const Rolling got = roll_on_floor(0.0, "hertz_mindlin");
     const double with = 5.0 / 7.0 * 0.02 * standard_gravity;
-    std::printf("measured (hertz_mindlin, mu_r 0): deceleration %.3g m/s^2 (%.3g of the mu_r = 0.02 case)\n",
-                got.deceleration, got.deceleration / with);
+    test::record_measuredf("mu_r 0: deceleration %.3g m/s^2 (%.3g of the mu_r = 0.02 case)",
+                           got.deceleration, got.deceleration / with);
     EXPECT_LT(std::abs(got.deceleration), 1e-3 * with);
 }
 
