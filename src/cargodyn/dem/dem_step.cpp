@@ -425,7 +425,7 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
                 const auto normal_law = Law::evaluate(
                     p, NormalContact{overlap, dist, radius[i], radius[j], r_eff, m_eff, vn});
                 const Vec3 ft = tangential_force(spring[s], normal, vt, normal_law.kt,
-                                                 normal_law.ct, p.mu, normal_law.normal_force, dt);
+                                                 normal_law.ct, p.mu, normal_law.friction_load, dt);
                 const Vec3 force = normal_law.normal_force * normal + ft;
                 const Vec3 arm_torque = -normal.cross(ft);
                 f += force;
@@ -435,7 +435,7 @@ void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
                     const double i_eff = inertia[i] * inertia[j] / (inertia[i] + inertia[j]);
                     if (dt > 0.0)
                         roll = rolling_torque(w[i] - w[j], p.mu_roll, r_eff,
-                                              normal_law.normal_force, i_eff, dt);
+                                              normal_law.friction_load, i_eff, dt);
                     t += roll;
                 }
                 add_partner_share<rolling>(set, sink, j, force, arm_torque, roll);
@@ -606,7 +606,7 @@ void DemStep::apply_batch(ParticleSet& set, ThreadBatch& tb, const PartnerSink& 
                 set.inertia[i] * set.inertia[j] / (set.inertia[i] + set.inertia[j]);
             if (dt > 0.0)
                 roll = rolling_torque(set.omega[i] - set.omega[j], p.mu_roll, r_eff,
-                                      b.normal_force[e], i_eff, dt);
+                                      b.friction_load[e], i_eff, dt);
             set.torque[i] += roll;
         }
         add_partner_share<rolling>(set, sink, j, force, arm_torque, roll);
@@ -658,7 +658,7 @@ void DemStep::wall_contacts(ParticleSet& set, const Table& table, std::uint32_t 
         const auto normal_law = Law::evaluate(
             p, NormalContact{contact.overlap, r - contact.overlap, r, 0.0, r, set.mass[i], vn});
         const Vec3 ft = tangential_force(spring, normal, vt, normal_law.kt, normal_law.ct, p.mu,
-                                         normal_law.normal_force, dt);
+                                         normal_law.friction_load, dt);
         const Vec3 f = normal_law.normal_force * normal + ft;
         force += f;
         torque += -set.radius[i] * normal.cross(ft);
@@ -667,7 +667,7 @@ void DemStep::wall_contacts(ParticleSet& set, const Table& table, std::uint32_t 
         if (p.mu_roll > 0.0 && dt > 0.0) {
             // a pure couple on the particle; the wall takes its reaction
             const Vec3 roll = rolling_torque(set.omega[i], p.mu_roll, set.radius[i],
-                                             normal_law.normal_force, set.inertia[i], dt);
+                                             normal_law.friction_load, set.inertia[i], dt);
             torque += roll;
             moment -= roll;
         }

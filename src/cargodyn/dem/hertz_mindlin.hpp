@@ -60,11 +60,7 @@ struct HertzMindlin {
                 std::sqrt(4.0 * gs / ey)};
     }
 
-    struct Result {
-        double normal_force;
-        double kt, ct;
-    };
-    static Result evaluate(const Pair& p, const NormalContact& c) {
+    static NormalForce evaluate(const Pair& p, const NormalContact& c) {
         constexpr double sqrt_5_6 = 0.91287092917527685576;
         const double a = std::sqrt(c.effective_radius * c.overlap);  // contact radius
         const double sn = 2.0 * p.effective_young * a;  // normal stiffness dF/d(overlap)
@@ -72,7 +68,7 @@ struct HertzMindlin {
         const double gn = -2.0 * sqrt_5_6 * p.beta * std::sqrt(sn * c.effective_mass);
         const double gt = gn * p.stiffness_ratio_sqrt;  // sqrt(st m) = sqrt(st / sn) sqrt(sn m)
         const double fn = (4.0 / 3.0) * p.effective_young * a * c.overlap - gn * c.normal_speed;
-        return {fn, st, gt};
+        return {fn, fn, st, gt};
     }
 
     /// Rayleigh time of a sphere [s]: the time-step scale of Hertz contact (Li et al. 2005).

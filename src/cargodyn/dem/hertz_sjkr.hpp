@@ -3,8 +3,9 @@
 // density [J/m^3] and A the area of the circle in which the two spheres intersect,
 //   A = pi a^2,  a^2 = ((r_i + r_j)^2 - d^2) (d^2 - (r_i - r_j)^2) / (4 d^2)
 // (d the distance of the centres; a sphere and a plane at distance d: a^2 = r^2 - d^2). The
-// Coulomb cap and the rolling resistance see the normal force with the cohesion in it (LIGGGHTS'
-// default, tangential_reduce off). For cement, flour and damp granulate (docs/models/dem_contact.md).
+// Coulomb cap and the rolling resistance see the Hertz force alone, without the cohesion: LIGGGHTS'
+// default (tangential_reduce off; docs/validation.md, "Cohesion against LIGGGHTS 3.8 (same bed)").
+// For cement, flour and damp granulate (docs/models/dem_contact.md).
 #pragma once
 
 #include "cargodyn/dem/hertz_mindlin.hpp"
@@ -58,11 +59,12 @@ struct HertzSjkr {
         return std::numbers::pi * (sum * sum - d2) * (d2 - difference * difference) / (4.0 * d2);
     }
 
-    using Result = HertzMindlin::Result;
-    static Result evaluate(const Pair& p, const NormalContact& c) {
-        Result r = HertzMindlin::evaluate(p.hertz, c);
-        r.normal_force -= p.cohesion * contact_area(c);
-        return r;
+    /// The Hertz force less the cohesion; the Coulomb cap and the rolling resistance see the
+    /// Hertz force alone (friction_load).
+    static NormalForce evaluate(const Pair& p, const NormalContact& c) {
+        NormalForce f = HertzMindlin::evaluate(p.hertz, c);
+        f.normal_force -= p.cohesion * contact_area(c);
+        return f;
     }
 
     /// Cohesion adds no stiffness: the Rayleigh time, as for Hertz-Mindlin.

@@ -55,16 +55,13 @@ struct LinearSpringDashpot {
                 damping_ratio(a.restitution), a.wall_friction, a.rolling_friction};
     }
 
-    /// Normal force magnitude on i [N] (positive pushes apart; tensile forces are kept so that
-    /// the restitution is exact, Schwager & Poschel 2007) and the tangential spring and dashpot.
-    struct Result {
-        double normal_force;
-        double kt, ct;
-    };
-    static Result evaluate(const Pair& p, const NormalContact& c) {
+    /// The normal force on i (positive pushes apart; tensile forces are kept so that the
+    /// restitution is exact, Schwager & Poschel 2007) and the tangential spring and dashpot.
+    static NormalForce evaluate(const Pair& p, const NormalContact& c) {
         const double cn = 2.0 * p.zeta * std::sqrt(p.kn * c.effective_mass);
         const double ct = 2.0 * p.zeta * std::sqrt(p.kt * c.effective_mass);
-        return {p.kn * c.overlap - cn * c.normal_speed, p.kt, ct};
+        const double fn = p.kn * c.overlap - cn * c.normal_speed;
+        return {fn, fn, p.kt, ct};
     }
 
     /// Contact duration of a pair of effective mass m [s] (damped oscillator half period).

@@ -30,6 +30,16 @@ struct NormalContact {
     double normal_speed;      ///< relative speed along the normal towards i, positive apart [m/s]
 };
 
+/// What a normal law gives for one contact.
+struct NormalForce {
+    double normal_force;   ///< on i along the normal, positive apart [N]
+    /// The load the Coulomb cap and the rolling resistance see [N]: the normal force, or for a
+    /// cohesive law its repulsive part only (LIGGGHTS' default, cohesion tangential_reduce off).
+    double friction_load;
+    double kt;  ///< tangential spring [N/m]
+    double ct;  ///< tangential dashpot [N s/m]
+};
+
 /// Row-major table of a law's pair parameters over materials 0..n-1 plus the wall as index n.
 template <class Law>
 struct PairTable {

@@ -65,7 +65,7 @@ template <class Law, bool uniform>
         double ftz = -law.kt * sz - law.ct * vtz;
 
         // Coulomb cap: slip, and the spring holds exactly the capped force
-        const double cap = p.mu * std::abs(law.normal_force);
+        const double cap = p.mu * std::abs(law.friction_load);
         const double ft2 = sum3(ftx * ftx, fty * fty, ftz * ftz);
         const bool slip = ft2 > cap * cap;
         const double shrink = cap / std::sqrt(slip ? ft2 : 1.0);
@@ -84,7 +84,7 @@ template <class Law, bool uniform>
         b.ax[e] = -(ny * ftz - nz * fty);
         b.ay[e] = -(nz * ftx - nx * ftz);
         b.az[e] = -(nx * fty - ny * ftx);
-        b.normal_force[e] = law.normal_force;
+        b.friction_load[e] = law.friction_load;
         b.overlap[e] = overlap;
     }
 }

@@ -38,7 +38,7 @@ struct PairBatch {
     // outputs
     alignas(64) double fx[capacity], fy[capacity], fz[capacity];  ///< force on i [N]
     alignas(64) double ax[capacity], ay[capacity], az[capacity];  ///< -(n x F_t) [N]
-    alignas(64) double normal_force[capacity];                    ///< [N]
+    alignas(64) double friction_load[capacity];  ///< NormalForce::friction_load [N]
     alignas(64) double overlap[capacity];                         ///< [m]
 
     int size = 0;

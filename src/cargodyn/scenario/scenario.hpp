@@ -6,6 +6,7 @@
 #pragma once
 
 #include "cargodyn/dem/contact_law.hpp"
+#include "cargodyn/sph/kernel.hpp"
 #include "cargodyn/sph/wall_method.hpp"
 #include "cargodyn/scenario/coupling_config.hpp"
 #include "cargodyn/scenario/output_config.hpp"

@@ -2,8 +2,9 @@
 // References: LIGGGHTS' "cohesion sjkr": F = F_Hertz - k A, A the area of the circle in which
 // two spheres intersect (written here from the intersection geometry, a^2 = r_i^2 - x^2 with
 // x = (d^2 + r_i^2 - r_j^2) / (2 d) the plane of the circle from centre i, not from the law's
-// product formula); for a sphere on a plane A = pi (r^2 - d^2). Tolerance 1e-12 relative: two
-// algebraic forms of one quantity differ by round-off. The statics: two spheres pulled together
+// product formula); for a sphere on a plane A = pi (r^2 - d^2); the load the Coulomb cap sees is
+// the Hertz force alone (LIGGGHTS' default). Tolerance 1e-12 relative: two algebraic forms of one
+// quantity differ by round-off. The statics: two spheres pulled together
 // by cohesion, without gravity, come to rest where the Hertz repulsion equals k A (solved here
 // by bisection); tolerance 0.1 % of the overlap (the damped oscillation has decayed to below
 // 1e-6 of it after the 0.1 s run; measured 0.000 %).
@@ -51,8 +52,10 @@ TEST(HertzSjkr, PairForceIsHertzLessCohesionTimesTheIntersectionArea) {
         const NormalContact c = between(0.005, 0.003, overlap);
         const double want = HertzMindlin::evaluate(hertz, c).normal_force -
                             k * intersection_area(0.005, 0.003, c.distance);
-        const double got = HertzSjkr::evaluate(sjkr, c).normal_force;
-        EXPECT_NEAR(got, want, 1e-12 * std::abs(want) + 1e-18) << "overlap " << overlap;
+        const auto got = HertzSjkr::evaluate(sjkr, c);
+        EXPECT_NEAR(got.normal_force, want, 1e-12 * std::abs(want) + 1e-18) << "overlap " << overlap;
+        // the Coulomb cap sees the Hertz force alone (LIGGGHTS' default, tangential_reduce off)
+        EXPECT_EQ(got.friction_load, HertzMindlin::evaluate(hertz, c).normal_force);
     }
 }
 

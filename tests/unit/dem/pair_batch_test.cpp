@@ -50,7 +50,7 @@ PairBatch random_batch(std::uint64_t seed, int materials) {
 
 struct Expected {
     Vec3 force, arm, spring;
-    double normal_force, overlap;
+    double friction_load, overlap;
     bool slip;
 };
 
@@ -71,10 +71,10 @@ Expected scalar_law(const PairBatch& b, int e, const typename Law::Pair& p) {
     const auto law =
         Law::evaluate(p, NormalContact{overlap, dist, b.ri[e], b.rj[e], r_eff, m_eff, vn});
     Vec3 spring(b.sx[e], b.sy[e], b.sz[e]);
-    const Vec3 ft = tangential_force(spring, normal, vt, law.kt, law.ct, p.mu, law.normal_force, dt);
-    const double cap = p.mu * std::abs(law.normal_force);
+    const Vec3 ft = tangential_force(spring, normal, vt, law.kt, law.ct, p.mu, law.friction_load, dt);
+    const double cap = p.mu * std::abs(law.friction_load);
     const bool slip = std::abs(ft.norm() - cap) <= 1e-9 * cap;  // the force sits on the cap
-    return {law.normal_force * normal + ft, -normal.cross(ft), spring, law.normal_force, overlap,
+    return {law.normal_force * normal + ft, -normal.cross(ft), spring, law.friction_load, overlap,
             slip};
 }
 
@@ -124,7 +124,7 @@ void check_every_level(int materials) {
             expect_bits(b.sx[e], want.spring.x(), "spring x", e);
             expect_bits(b.sy[e], want.spring.y(), "spring y", e);
             expect_bits(b.sz[e], want.spring.z(), "spring z", e);
-            expect_bits(b.normal_force[e], want.normal_force, "normal force", e);
+            expect_bits(b.friction_load[e], want.friction_load, "friction load", e);
             expect_bits(b.overlap[e], want.overlap, "overlap", e);
         }
     }

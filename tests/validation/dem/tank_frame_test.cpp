@@ -53,7 +53,7 @@ struct WorldReference {
                 const Vec3 vt = v_rel - vn * normal;
                 const double m_eff = m[i] * m[j] / (m[i] + m[j]);
                 const auto nl = Law::evaluate(pair, {overlap, d.norm(), r[i], r[j], r[i] * r[j] / (r[i] + r[j]), m_eff, vn});
-                const Vec3 ft = dem::tangential_force(pair_spring.try_emplace(key, Vec3::Zero()).first->second, normal, vt, nl.kt, nl.ct, pair.mu, nl.normal_force, dt);
+                const Vec3 ft = dem::tangential_force(pair_spring.try_emplace(key, Vec3::Zero()).first->second, normal, vt, nl.kt, nl.ct, pair.mu, nl.friction_load, dt);
                 const Vec3 force = nl.normal_force * normal + ft;
                 f[i] += force, f[j] -= force;
                 t[i] += -r[i] * normal.cross(ft), t[j] += -r[j] * normal.cross(ft);
@@ -73,7 +73,7 @@ struct WorldReference {
                 const double vn = v_rel.dot(normal);
                 const Vec3 vt = v_rel - vn * normal;
                 const auto nl = Law::evaluate(wall_pair, {c[k].overlap, r[i] - c[k].overlap, r[i], 0.0, r[i], m[i], vn});
-                const Vec3 ft = dem::tangential_force(wall_spring.try_emplace({i, c[k].feature}, Vec3::Zero()).first->second, normal, vt, nl.kt, nl.ct, wall_pair.mu, nl.normal_force, dt);
+                const Vec3 ft = dem::tangential_force(wall_spring.try_emplace({i, c[k].feature}, Vec3::Zero()).first->second, normal, vt, nl.kt, nl.ct, wall_pair.mu, nl.friction_load, dt);
                 const Vec3 force = nl.normal_force * normal + ft;
                 f[i] += force;
                 t[i] += -r[i] * normal.cross(ft);
