@@ -3,8 +3,10 @@
 // density [J/m^3] and A the area of the circle in which the two spheres intersect,
 //   A = pi a^2,  a^2 = ((r_i + r_j)^2 - d^2) (d^2 - (r_i - r_j)^2) / (4 d^2)
 // (d the distance of the centres; a sphere and a plane at distance d: a^2 = r^2 - d^2). The
-// Coulomb cap and the rolling resistance see the normal force with the cohesion in it (LIGGGHTS'
-// default, tangential_reduce off). For cement, flour and damp granulate (docs/models/dem_contact.md).
+// Coulomb cap and the rolling resistance see the normal force with the cohesion in it: that is
+// LIGGGHTS with "cohesion sjkr tangential_reduce on"; its default (off) leaves the cohesion out of
+// the cap (docs/validation.md, "Cohesion against LIGGGHTS 3.8 (same bed)"). For cement, flour and
+// damp granulate (docs/models/dem_contact.md).
 #pragma once
 
 #include "cargodyn/dem/hertz_mindlin.hpp"
