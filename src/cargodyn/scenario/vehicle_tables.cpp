@@ -39,25 +39,6 @@ void read_body(TableReader& r, BodyMass& b) {
     r.finish();
 }
 
-void read_similarity(TableReader& r, vehicle::SimilarityTyreParameters& s) {
-    s.reference_load = r.number("reference_load", Range::positive("N"));
-    s.reference_friction = r.number("reference_friction", Range{0.0, 3.0, true, false, ""});
-    s.longitudinal_stiffness = r.number("longitudinal_stiffness", Range::positive("N"));
-    s.longitudinal_shape = r.number("longitudinal_shape", s.longitudinal_shape, Range{1.0, 2.0, true, true, ""});
-    s.longitudinal_curvature = r.number("longitudinal_curvature", s.longitudinal_curvature, Range{-10.0, 1.0, false, true, ""});
-    s.cornering_stiffness = r.number("cornering_stiffness", Range::positive("N/rad"));
-    s.lateral_shape = r.number("lateral_shape", s.lateral_shape, Range{1.0, 2.0, true, true, ""});
-    s.lateral_curvature = r.number("lateral_curvature", s.lateral_curvature, Range{-10.0, 1.0, false, true, ""});
-    s.cornering_stiffness_exponent = r.number("cornering_stiffness_exponent", s.cornering_stiffness_exponent, Range::closed(0.0, 1.5));
-    s.longitudinal_relaxation_length = r.number("longitudinal_relaxation_length", Range::positive("m"));
-    s.lateral_relaxation_length = r.number("lateral_relaxation_length", Range::positive("m"));
-    s.pneumatic_trail = r.number("pneumatic_trail", s.pneumatic_trail, Range::closed(0.0, 0.5, "m"));
-    s.rolling_resistance = r.number("rolling_resistance", s.rolling_resistance, Range::closed(0.0, 0.1));
-    s.low_speed_damping = r.number("low_speed_damping", s.low_speed_damping, Range::non_negative("N s/m"));
-    s.low_speed_threshold = r.number("low_speed_threshold", s.low_speed_threshold, Range::positive("m/s"));
-    r.finish();
-}
-
 void read_axle(TableReader& r, AxleParameters& a) {
     a.position_x = r.number("position_x", Range::any("m"));
     a.mass = r.number("mass", Range::positive("kg"));
@@ -73,9 +54,17 @@ void read_axle(TableReader& r, AxleParameters& a) {
     a.tyre.vertical_damping = t.number("vertical_damping", Range::non_negative("N s/m"));
     a.tyre.spin_inertia = t.number("spin_inertia", Range::positive("kg m^2"));
     a.tyre.wheel_mass = t.number("wheel_mass", Range::positive("kg"));
-    t.keyword("model", "similarity", vehicle::tyre_model_keywords());
-    TableReader s = require(t, "similarity");
-    read_similarity(s, a.tyre.similarity);
+    // the force model, and its own keys in the sub-table named by its keyword, as its leaf
+    // declares them (tyre_models.hpp); the default is the first model of the list
+    const std::string model =
+        t.keyword("model", vehicle::keyword_of(a.tyre.model), vehicle::tyre_model_keywords());
+    vehicle::with_tyre_model(model, [&]<class Model>() {
+        typename Model::Parameters parameters;
+        TableReader s = require(t, Model::keyword);
+        read_parameters(s, Model::parameters, parameters);
+        s.finish();
+        a.tyre.model = parameters;
+    });
     t.finish();
     r.finish();
 }

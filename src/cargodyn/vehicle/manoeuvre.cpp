@@ -127,8 +127,8 @@ void Manoeuvre::run_to_steady_state(Truck& truck) {
     // feed-forward of the rolling resistance of all four wheels, driven by the two rear ones, so
     // that the speed hold does not lag behind it (it would take ~10 s to wind up)
     const TruckParameters& p = truck.parameters();
-    const double resistance = 0.5 * (p.front_axle.tyre.similarity.rolling_resistance +
-                                     p.rear_axle.tyre.similarity.rolling_resistance) *
+    const double resistance = 0.5 * (rolling_resistance(p.front_axle.tyre.model) +
+                                     rolling_resistance(p.rear_axle.tyre.model)) *
                               total_mass(p) * standard_gravity;
     driver_.preset_drive_torque(0.5 * resistance * p.rear_axle.tyre.unloaded_radius);
     const auto steps = std::lround(config_.settle_time / dt);

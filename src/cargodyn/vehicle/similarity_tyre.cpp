@@ -45,7 +45,7 @@ double relax(double deflection, double slip_velocity, double speed, double lengt
 
 }  // namespace
 
-SimilarityTyre::SimilarityTyre(const SimilarityTyreParameters& p) : p_(p) {
+SimilarityTyre::SimilarityTyre(const Parameters& p) : p_(p) {
     if (!(p.longitudinal_shape > 1.0 && p.longitudinal_shape < 2.0) ||
         !(p.lateral_shape > 1.0 && p.lateral_shape < 2.0))
         throw ScenarioError("similarity tyre: Magic Formula shape factors C must lie in (1, 2)");

@@ -4,7 +4,9 @@
 // low-speed damping (sec. 8.6). Formulas and parameters: docs/models/similarity_tyre.md.
 #pragma once
 
-#include "cargodyn/vehicle/truck_parameters.hpp"
+#include <array>
+
+#include "cargodyn/core/model_parameter.hpp"
 #include "cargodyn/vehicle/tyre_model.hpp"
 
 namespace cargodyn::vehicle {
@@ -13,7 +15,59 @@ class SimilarityTyre final : public TyreModel {
 public:
     static constexpr const char* keyword = "similarity";
 
-    explicit SimilarityTyre(const SimilarityTyreParameters& parameters);
+    /// Pure-slip reference curves and scalings (docs/models/similarity_tyre.md).
+    struct Parameters {
+        double reference_load = 35000.0;            ///< F_z0 of the reference curves [N]
+        double reference_friction = 0.8;            ///< mu_0 of the reference curves [-]
+        double longitudinal_stiffness = 4.2e5;      ///< C_Fkappa0 = dF_x/dkappa at F_z0 [N]
+        double longitudinal_shape = 1.45;           ///< Magic Formula C_x [-]
+        double longitudinal_curvature = 0.0;        ///< Magic Formula E_x [-]
+        double cornering_stiffness = 1.6e5;         ///< C_Falpha0 = dF_y/dalpha at F_z0 [N/rad]
+        double lateral_shape = 1.3;                 ///< Magic Formula C_y [-]
+        double lateral_curvature = -0.5;            ///< Magic Formula E_y [-]
+        double cornering_stiffness_exponent = 0.8;  ///< C_Falpha(F_z) = C_Falpha0 (F_z/F_z0)^q [-]
+        double longitudinal_relaxation_length = 0.3;  ///< sigma_kappa [m]
+        double lateral_relaxation_length = 0.6;       ///< sigma_alpha [m]
+        double pneumatic_trail = 0.05;                ///< at zero slip [m]
+        double rolling_resistance = 0.006;            ///< f_r: rolling-resistance force / F_z [-]
+        double low_speed_damping = 2.0e4;  ///< slip-velocity damping below the threshold [N s/m]
+        double low_speed_threshold = 1.0;  ///< speed below which that damping fades in [m/s]
+    };
+    /// The keys of [<axle>.tyre.similarity] in the vehicle file, as the reader walks them.
+    static constexpr std::array<NumberParameter<Parameters>, 15> parameters = {{
+        {.key = "reference_load", .member = &Parameters::reference_load, .unit = "N",
+         .required = true},
+        {.key = "reference_friction", .member = &Parameters::reference_friction, .max = 3.0,
+         .required = true},
+        {.key = "longitudinal_stiffness", .member = &Parameters::longitudinal_stiffness,
+         .unit = "N", .required = true},
+        {.key = "longitudinal_shape", .member = &Parameters::longitudinal_shape, .min = 1.0,
+         .max = 2.0, .max_open = true},
+        {.key = "longitudinal_curvature", .member = &Parameters::longitudinal_curvature,
+         .min = -10.0, .max = 1.0, .min_open = false, .max_open = true},
+        {.key = "cornering_stiffness", .member = &Parameters::cornering_stiffness,
+         .unit = "N/rad", .required = true},
+        {.key = "lateral_shape", .member = &Parameters::lateral_shape, .min = 1.0, .max = 2.0,
+         .max_open = true},
+        {.key = "lateral_curvature", .member = &Parameters::lateral_curvature, .min = -10.0,
+         .max = 1.0, .min_open = false, .max_open = true},
+        {.key = "cornering_stiffness_exponent", .member = &Parameters::cornering_stiffness_exponent,
+         .max = 1.5, .min_open = false},
+        {.key = "longitudinal_relaxation_length",
+         .member = &Parameters::longitudinal_relaxation_length, .unit = "m", .required = true},
+        {.key = "lateral_relaxation_length", .member = &Parameters::lateral_relaxation_length,
+         .unit = "m", .required = true},
+        {.key = "pneumatic_trail", .member = &Parameters::pneumatic_trail, .unit = "m",
+         .max = 0.5, .min_open = false},
+        {.key = "rolling_resistance", .member = &Parameters::rolling_resistance, .max = 0.1,
+         .min_open = false},
+        {.key = "low_speed_damping", .member = &Parameters::low_speed_damping, .unit = "N s/m",
+         .min_open = false},
+        {.key = "low_speed_threshold", .member = &Parameters::low_speed_threshold,
+         .unit = "m/s"},
+    }};
+
+    explicit SimilarityTyre(const Parameters& parameters);
 
     /// Reference curve F_x0(kappa) at F_z0 and mu_0 (Magic Formula) [N].
     double reference_longitudinal_force(double slip_ratio) const;
@@ -34,10 +88,8 @@ public:
     void reset(const ContactKinematics& kinematics) override;
     std::unique_ptr<TyreModel> clone() const override;
 
-    const SimilarityTyreParameters& parameters() const { return p_; }
-
 private:
-    SimilarityTyreParameters p_;
+    Parameters p_;
     double bx_, by_;               // Magic Formula stiffness factors B [-], [1/rad]
     double peak_slip_ratio_;       // kappa at the peak of F_x0 [-]
     double peak_slip_angle_;       // alpha at the peak of F_y0 [rad]

@@ -12,7 +12,7 @@
 
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/vehicle/brake_lock.hpp"
-#include "cargodyn/vehicle/similarity_tyre.hpp"
+#include "cargodyn/vehicle/tyre_models.hpp"
 #include "cargodyn/vehicle/truck_mjcf.hpp"
 
 namespace cargodyn::vehicle {
@@ -109,7 +109,7 @@ Truck::Truck(const TruckParameters& parameters, const std::string& mjcf_text)
     const auto loads = static_axle_loads(parameters_);
     for (int i = 0; i < wheel_count; ++i) {
         const AxleParameters& axle = i < 2 ? parameters_.front_axle : parameters_.rear_axle;
-        tyres_[i] = make_tyre_model(SimilarityTyre::keyword, axle.tyre.similarity);
+        tyres_[i] = make_tyre_model(axle.tyre.model);
         wheels_[i].static_normal_force = 0.5 * loads[i < 2 ? 0 : 1];
     }
     set_speed(0.0);
@@ -276,7 +276,7 @@ void Truck::compute_wheel_forces() {
         // tyre force at the contact point on the wheel, with the rolling-resistance moment (a
         // road moment against the spin, f_r F_z times the loaded radius); the aligning moment
         // acts on the steered linkage at the front, on the wheel (and so the axle) at the rear
-        const double rolling_moment = -tyre.similarity.rolling_resistance * fz * loaded_radius *
+        const double rolling_moment = -rolling_resistance(tyre.model) * fz * loaded_radius *
                                       std::tanh(k.rolling_velocity / 0.05);
         const Vec3 force = f.longitudinal * heading + f.lateral * lateral + fz * up;
         Vec3 torque = rolling_moment * spin_axis;

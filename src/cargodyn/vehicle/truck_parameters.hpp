@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cargodyn/core/types.hpp"
+#include "cargodyn/vehicle/tyre_models.hpp"
 
 namespace cargodyn::vehicle {
 
@@ -19,33 +20,15 @@ struct BodyMass {
     Vec3 products = Vec3::Zero();      ///< products of inertia Ixy, Ixz, Iyz [kg m^2]
 };
 
-/// Pure-slip reference curves and scalings of the similarity tyre (docs/models/similarity_tyre.md).
-struct SimilarityTyreParameters {
-    double reference_load = 35000.0;        ///< F_z0 of the reference curves [N]
-    double reference_friction = 0.8;        ///< mu_0 of the reference curves [-]
-    double longitudinal_stiffness = 4.2e5;  ///< C_Fkappa0 = dF_x/dkappa at F_z0 [N]
-    double longitudinal_shape = 1.45;       ///< Magic Formula C_x [-]
-    double longitudinal_curvature = 0.0;    ///< Magic Formula E_x [-]
-    double cornering_stiffness = 1.6e5;     ///< C_Falpha0 = dF_y/dalpha at F_z0 [N/rad]
-    double lateral_shape = 1.3;             ///< Magic Formula C_y [-]
-    double lateral_curvature = -0.5;        ///< Magic Formula E_y [-]
-    double cornering_stiffness_exponent = 0.8;  ///< C_Falpha(F_z) = C_Falpha0 (F_z/F_z0)^q [-]
-    double longitudinal_relaxation_length = 0.3;  ///< sigma_kappa [m]
-    double lateral_relaxation_length = 0.6;       ///< sigma_alpha [m]
-    double pneumatic_trail = 0.05;          ///< at zero slip [m]
-    double rolling_resistance = 0.006;      ///< f_r: rolling-resistance force / F_z [-]
-    double low_speed_damping = 2.0e4;       ///< slip-velocity damping below the threshold [N s/m]
-    double low_speed_threshold = 1.0;       ///< speed below which that damping fades in [m/s]
-};
-
-/// Radial properties of one wheel position (tyre against a flat road).
+/// One wheel position: its radial properties (tyre against a flat road) and its force model.
 struct TyreParameters {
     double unloaded_radius = 0.54;       ///< r_0 [m]
     double vertical_stiffness = 8.0e5;   ///< k_z [N/m]
     double vertical_damping = 2.0e3;     ///< c_z [N s/m]
     double spin_inertia = 10.0;          ///< wheel + tyre (+ brake drum) about the axle [kg m^2]
     double wheel_mass = 100.0;           ///< rotating mass at one wheel position [kg]
-    SimilarityTyreParameters similarity; ///< force characteristic
+    /// force characteristic: the model [<axle>.tyre] model names, with its own parameters
+    TyreModelParameters model;
 };
 
 /// One rigid axle: its own mass, its suspension against the frame, its two wheels.

@@ -1,10 +1,8 @@
 // The tyre model family: what every tyre model is given and returns. Low-count family (four
-// tyres per step), so a plain abstract class (house-style B.6); members: tyre_models.cpp.
+// tyres per step), so a plain abstract class (house-style B.6); the members: tyre_models.hpp.
 #pragma once
 
 #include <memory>
-#include <string>
-#include <vector>
 
 namespace cargodyn::vehicle {
 
@@ -38,14 +36,5 @@ public:
     virtual void reset(const ContactKinematics& kinematics) = 0;
     virtual std::unique_ptr<TyreModel> clone() const = 0;
 };
-
-struct SimilarityTyreParameters;
-
-/// The tyre models a vehicle file can name, by keyword ("similarity").
-std::vector<std::string> tyre_model_keywords();
-
-/// Build the model named `keyword`; throws ScenarioError listing the known keywords.
-std::unique_ptr<TyreModel> make_tyre_model(const std::string& keyword,
-                                           const SimilarityTyreParameters& parameters);
 
 }  // namespace cargodyn::vehicle

@@ -1,39 +1,38 @@
-// The list of tyre models a vehicle file can name (house-style B.6: one checked-in table).
+// The tyre-model registry's functions, all walking the one list TyreModels (tyre_models.hpp).
 
-#include <array>
+#include "cargodyn/vehicle/tyre_models.hpp"
+
 #include "cargodyn/core/error.hpp"
-
-#include "cargodyn/vehicle/similarity_tyre.hpp"
-#include "cargodyn/vehicle/tyre_model.hpp"
 
 namespace cargodyn::vehicle {
 
-namespace {
-
-struct TyreModelEntry {
-    const char* keyword;
-    std::unique_ptr<TyreModel> (*make)(const SimilarityTyreParameters&);
-};
-
-constexpr std::array<TyreModelEntry, 1> tyre_models = {{
-    {SimilarityTyre::keyword,
-     [](const SimilarityTyreParameters& p) -> std::unique_ptr<TyreModel> {
-         return std::make_unique<SimilarityTyre>(p);
-     }},
-}};
-
-}  // namespace
-
 std::vector<std::string> tyre_model_keywords() {
     std::vector<std::string> names;
-    for (const auto& entry : tyre_models) names.emplace_back(entry.keyword);
+    TyreModels::for_each([&]<class Model>() { names.emplace_back(Model::keyword); });
     return names;
 }
 
-std::unique_ptr<TyreModel> make_tyre_model(const std::string& keyword,
-                                           const SimilarityTyreParameters& parameters) {
-    for (const auto& entry : tyre_models)
-        if (keyword == entry.keyword) return entry.make(parameters);
+std::string keyword_of(const TyreModelParameters& parameters) {
+    std::string keyword;
+    visit_tyre_model(parameters, [&]<class Model>(const typename Model::Parameters&) {
+        keyword = Model::keyword;
+    });
+    return keyword;
+}
+
+std::unique_ptr<TyreModel> make_tyre_model(const TyreModelParameters& parameters) {
+    std::unique_ptr<TyreModel> model;
+    visit_tyre_model(parameters, [&]<class Model>(const typename Model::Parameters& p) {
+        model = std::make_unique<Model>(p);
+    });
+    return model;
+}
+
+double rolling_resistance(const TyreModelParameters& parameters) {
+    return std::visit([](const auto& p) { return p.rolling_resistance; }, parameters);
+}
+
+void throw_unknown_tyre_model(const std::string& keyword) {
     std::string known;
     for (const auto& name : tyre_model_keywords()) known += (known.empty() ? "" : ", ") + name;
     throw ScenarioError("unknown tyre model '" + keyword + "'; known: " + known);

@@ -11,8 +11,8 @@
 namespace cargodyn::vehicle {
 namespace {
 
-SimilarityTyreParameters truck_front_tyre() {
-    SimilarityTyreParameters p;  // the defaults are the front tyre of models/truck_18t.toml
+SimilarityTyre::Parameters truck_front_tyre() {
+    SimilarityTyre::Parameters p;  // the defaults are the front tyre of models/truck_18t.toml
     return p;
 }
 
@@ -24,7 +24,7 @@ double magic_formula(double x, double b, double c, double d, double e) {
 // D = mu_0 F_z0, B = C_F / (C D). Tolerance: 1e-9 relative (same formula, rounding only).
 TEST(SimilarityTyre, PureSlipAtReferenceLoadEqualsMagicFormula) {
     constexpr double tolerance = 1e-9;
-    const SimilarityTyreParameters p = truck_front_tyre();
+    const SimilarityTyre::Parameters p = truck_front_tyre();
     const SimilarityTyre tyre(p);
     const double d = p.reference_friction * p.reference_load;
     const double bx = p.longitudinal_stiffness / (p.longitudinal_shape * d);
@@ -49,7 +49,7 @@ TEST(SimilarityTyre, PureSlipAtReferenceLoadEqualsMagicFormula) {
 // slope by a 1e-6 rad difference quotient).
 TEST(SimilarityTyre, LoadAndFrictionScaling) {
     constexpr double tolerance = 1e-3;
-    const SimilarityTyreParameters p = truck_front_tyre();
+    const SimilarityTyre::Parameters p = truck_front_tyre();
     const SimilarityTyre tyre(p);
     for (double load : {0.5 * p.reference_load, p.reference_load, 1.6 * p.reference_load}) {
         for (double mu : {0.3, 0.8, 1.0}) {
@@ -76,7 +76,7 @@ TEST(SimilarityTyre, LoadAndFrictionScaling) {
 // Tolerance: 1e-9 relative (inequalities, rounding only).
 TEST(SimilarityTyre, CombinedSlipStaysInsideFrictionCircleAndReducesEachComponent) {
     constexpr double tolerance = 1e-9;
-    const SimilarityTyreParameters p = truck_front_tyre();
+    const SimilarityTyre::Parameters p = truck_front_tyre();
     const SimilarityTyre tyre(p);
     const double load = 42000.0, mu = 0.7;
     for (double kappa = -1.0; kappa <= 1.0; kappa += 0.05) {
@@ -107,7 +107,7 @@ TEST(SimilarityTyre, NoForceWithoutLoad) {
 // steady value in the linear range. Tolerance: 1 % of the steady force (atan vs linear slip).
 TEST(SimilarityTyre, LateralForceBuildsUpOverTheRelaxationLength) {
     constexpr double tolerance = 0.01;
-    const SimilarityTyreParameters p = truck_front_tyre();
+    const SimilarityTyre::Parameters p = truck_front_tyre();
     SimilarityTyre tyre(p);
     const double speed = 10.0, alpha = 0.005, load = p.reference_load;
     ContactKinematics k{speed, -speed * std::tan(alpha), speed, 0.8};
@@ -124,7 +124,7 @@ TEST(SimilarityTyre, LateralForceBuildsUpOverTheRelaxationLength) {
 // A locked wheel (no rolling) sliding at speed develops the sliding force and stays finite
 // down to standstill: no chatter of the relaxed slip (its sign never flips while sliding).
 TEST(SimilarityTyre, LockedWheelSlidesWithoutChatter) {
-    const SimilarityTyreParameters p = truck_front_tyre();
+    const SimilarityTyre::Parameters p = truck_front_tyre();
     SimilarityTyre tyre(p);
     const double load = p.reference_load, dt = 5e-4;
     for (double speed = 20.0; speed > 0.0; speed -= 5.0 * dt) {

@@ -74,7 +74,7 @@ TEST(StraightBraking, MeanDecelerationEqualsBrakeTorqueOverRadiusAndMass) {
     const double brake_force = 2.0 * m.brake_torque[0] / r_front + 2.0 * m.brake_torque[1] / r_rear;
     const double rotating = 2.0 * p.front_axle.tyre.spin_inertia / (r_front * r_front) +
                             2.0 * p.rear_axle.tyre.spin_inertia / (r_rear * r_rear);
-    const double rolling = p.front_axle.tyre.similarity.rolling_resistance * mass * g;
+    const double rolling = rolling_resistance(p.front_axle.tyre.model) * mass * g;
     const double expected = (brake_force + rolling) / (mass + rotating);
 
     std::printf("measured: deceleration %.4g m/s^2, expected %.4g, ratio %.4f\n",
@@ -143,7 +143,8 @@ TEST(StraightBraking, TorqueBeyondFrictionLimitLocksWheelsWithoutChatter) {
     // wheel inertia that a locked wheel must not have.
     double last_lock = 0.0;
     for (const auto& t : r.summary.first_lock_time) last_lock = std::max(last_lock, *t);
-    const SimilarityTyre front(p.front_axle.tyre.similarity), rear(p.rear_axle.tyre.similarity);
+    const SimilarityTyre front(std::get<SimilarityTyre::Parameters>(p.front_axle.tyre.model)),
+        rear(std::get<SimilarityTyre::Parameters>(p.rear_axle.tyre.model));
     const double fz = 1e4;  // any load: the sliding force per unit load does not depend on it
     const double s_front = std::abs(front.steady_forces(-1.0, 0.0, fz, m.road_friction).longitudinal) / fz;
     const double s_rear = std::abs(rear.steady_forces(-1.0, 0.0, fz, m.road_friction).longitudinal) / fz;

@@ -49,7 +49,7 @@ TEST(Coasting, EnergyIsLostOnlyThroughRollingResistance) {
     const double m = total_mass(p);
     const double rotating = 2.0 * p.front_axle.tyre.spin_inertia / (rf * rf) +
                             2.0 * p.rear_axle.tyre.spin_inertia / (rr * rr);
-    const double expected = p.front_axle.tyre.similarity.rolling_resistance * m * p.gravity / (m + rotating);
+    const double expected = rolling_resistance(p.front_axle.tyre.model) * m * p.gravity / (m + rotating);
     std::printf("measured: coast-down deceleration / analytic %.5f\n",
                 ((v0 - v1) / (t1 - t0)) / expected);
     EXPECT_NEAR(((v0 - v1) / (t1 - t0)) / expected, 1.0, deceleration_tolerance);

@@ -55,7 +55,8 @@ TEST(SteadyStateCornering, SteeringAngleMatchesLinearSingleTrackModel) {
     const double radius = forward_speed / yaw_rate;
     const double lateral_acceleration = forward_speed * yaw_rate;
     const auto loads = static_axle_loads(p);
-    const SimilarityTyre front(p.front_axle.tyre.similarity), rear(p.rear_axle.tyre.similarity);
+    const SimilarityTyre front(std::get<SimilarityTyre::Parameters>(p.front_axle.tyre.model)),
+        rear(std::get<SimilarityTyre::Parameters>(p.rear_axle.tyre.model));
     const double cf = 2.0 * front.cornering_stiffness(0.5 * loads[0]);
     const double cr = 2.0 * rear.cornering_stiffness(0.5 * loads[1]);
     const double mf = loads[0] / p.gravity, mr = loads[1] / p.gravity;
