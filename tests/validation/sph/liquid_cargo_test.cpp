@@ -72,7 +72,11 @@ TEST(SphStep, DensityDiffusionVanishesOnTheHydrostaticFill) {
     test::record_measuredf("largest rate %.2g of ρ₀ c₀ / h", largest / scale);
 }
 
-TEST(SphStep, AdvanceLandsOnTheIntervalEnd) {
+// An advance ends exactly on the interval end without a sliver step: with the stable step dt, a
+// span of 3.001 dt stepped naively would end with a step of 0.001 dt, which costs a whole force
+// evaluation and, at the end of an exchange interval, weighs its wrench by almost nothing. The
+// last step must be at least a quarter of dt (the advance halves the last two instead).
+TEST(SphStep, AdvanceLandsOnTheIntervalEndWithoutASliverStep) {
     const auto tank = geometry::make_box_tank(0.1, 0.04, 0.1, 1, 0.0);
     SphConfig c;
     c.spacing = 0.01;
@@ -80,12 +84,19 @@ TEST(SphStep, AdvanceLandsOnTheIntervalEnd) {
     spec.depth = 0.05;
     cargo::LiquidCargo cargo(tank, cargo::fill_liquid(tank, c, spec), c);
     const auto rest = [](double) { return TankMotion{}; };
-    cargo.advance(0.0123, rest);
-    EXPECT_EQ(cargo.time(), 0.0123);
-    EXPECT_LE(cargo.last_time_step(), cargo.sph().stable_time_step() * 1.5);
-    cargo.advance(0.013, rest);  // shorter than one step
-    EXPECT_EQ(cargo.time(), 0.013);
-    test::record_measured(cargo.time() == 0.013 ? "lands exactly" : "missed the end");
+    cargo.advance(0.0, rest);  // primes the forces, so the stable step is the one used next
+    const double dt = cargo.sph().stable_time_step();
+    const double end = 3.001 * dt;
+    const double naive_last = end - std::floor(end / dt) * dt;
+    ASSERT_LT(naive_last, 0.25 * dt) << "the span must leave a sliver to a naive stepper";
+    cargo.advance(end, rest);
+    EXPECT_EQ(cargo.time(), end);
+    EXPECT_GE(cargo.last_time_step(), 0.25 * dt);
+    EXPECT_LE(cargo.last_time_step(), dt);
+    test::record_measuredf("last step %.3f of the stable step (naive: %.4f)",
+                           cargo.last_time_step() / dt, naive_last / dt);
+    cargo.advance(end + 0.1 * dt, rest);  // a span shorter than one step is one step
+    EXPECT_EQ(cargo.time(), end + 0.1 * dt);
 }
 
 }  // namespace
