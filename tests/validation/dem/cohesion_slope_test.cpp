@@ -9,7 +9,7 @@
 // contacts is of the order of the weight stress of the column, rho g H ~ 1.5e3 Pa here. The law
 // must change the bulk behaviour, in the right direction: tolerance, the cohesive slope (k = 2e5
 // J/m^3) at least 15 degrees steeper and the cohesionless one below 25 degrees (measured 9.5 and
-// 35.0 degrees).
+// 36.0 degrees).
 #include "cargodyn/dem/contact_law.hpp"
 
 #include "support/dem_scene.hpp"
