@@ -21,19 +21,19 @@ namespace {
 
 using namespace cargodyn;
 
-/// CARGODYN_BENCH_STAGED=1: the default benchmark times the staged step (for A/B runs).
+/// CARGODYN_BENCH_STAGED=1: the default benchmark times the reference (staged) step (A/B runs).
 bool staged_from_env() {
     const char* v = std::getenv("CARGODYN_BENCH_STAGED");
     return v && std::string(v) == "1";
 }
 
-/// CARGODYN_BENCH_SCALAR_PAIRS=1: the scalar pair loop instead of the batched one (A/B runs).
+/// CARGODYN_BENCH_SCALAR_PAIRS=1: the reference step with its scalar pair loop (A/B runs).
 bool scalar_pairs_from_env() {
     const char* v = std::getenv("CARGODYN_BENCH_SCALAR_PAIRS");
     return v && std::string(v) == "1";
 }
 
-dem::DemConfig bench_config(bool staged = false) {
+dem::DemConfig bench_config() {
     dem::Material m;
     m.density = 2500.0;
     m.parameters<dem::HertzMindlin>().young_modulus = 5e6;
@@ -44,9 +44,15 @@ dem::DemConfig bench_config(bool staged = false) {
     c.materials = {m};
     c.law = "hertz_mindlin";
     c.skin = 0.002;  // as LIGGGHTS "neighbor 0.002 bin"
-    c.staged = staged;
-    c.scalar_pairs = scalar_pairs_from_env();
     return c;
+}
+
+/// The step the benchmark times: the production step, or the reference step when asked.
+void choose_step(cargo::ParticleCargo& cargo, bool staged) {
+    if (scalar_pairs_from_env())
+        cargo.use_reference_step(dem::ReferencePairs::scalar);
+    else if (staged)
+        cargo.use_reference_step(dem::ReferencePairs::batched);
 }
 
 /// The lattice of in.prep: layers of 80 x 40 sites, plus a partial layer of 800.
@@ -80,8 +86,9 @@ cargo::ParticleCargo settled_bed(int layers, int settle_steps, bool staged) {
     const auto file = cache_dir() / fmt::format("bed_{}_{}.ckpt", layers, settle_steps);
     if (std::filesystem::exists(file)) {
         auto c = io::read_checkpoint(file);
-        cargo::ParticleCargo cargo(tank, c.particles, bench_config(staged), 1e-5);
+        cargo::ParticleCargo cargo(tank, c.particles, bench_config(), 1e-5);
         io::restore_checkpoint(cargo, std::move(c));
+        choose_step(cargo, staged);
         return cargo;
     }
     cargo::ParticleCargo cargo(tank, bench_lattice(layers), bench_config(), 5e-5);
@@ -89,13 +96,14 @@ cargo::ParticleCargo settled_bed(int layers, int settle_steps, bool staged) {
     cargo.advance(settle_steps * 5e-5, rest);
     io::write_checkpoint(file, cargo, "bench bed");
     auto c = io::read_checkpoint(file);
-    cargo::ParticleCargo timed(tank, c.particles, bench_config(staged), 1e-5);
+    cargo::ParticleCargo timed(tank, c.particles, bench_config(), 1e-5);
     io::restore_checkpoint(timed, std::move(c));
+    choose_step(timed, staged);
     return timed;
 }
 
 /// Times `steps` steps of the settled bed per iteration; counters: us per particle-step and the
-/// share of each stage the step ran (the fused step's loops, or the staged step's stages).
+/// share of each stage the step ran (the production step's loops, or the reference step's stages).
 void time_bed(benchmark::State& state, int particles_k, int threads, bool staged) {
     const int layers = particles_k == 20 ? 6 : 31;
     const int settle_steps = particles_k == 20 ? 10000 : 14000;
@@ -132,13 +140,13 @@ void time_bed(benchmark::State& state, int particles_k, int threads, bool staged
                 s / total;
 }
 
-/// The default (fused) step: the figure compared with LIGGGHTS.
+/// The production step: the figure compared with LIGGGHTS.
 void settled_bed_benchmark(benchmark::State& state) {
     time_bed(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
              staged_from_env());
 }
 
-/// The staged step, one loop per stage: where a step spends its time (neighbour list, pair and
+/// The reference step, one loop per stage: where a step spends its time (neighbour list, pair and
 /// wall forces, integration and body forces, check), the breakdown of docs/benchmarks.md.
 void stage_profile_benchmark(benchmark::State& state) {
     time_bed(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), true);

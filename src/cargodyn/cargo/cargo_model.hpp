@@ -92,9 +92,9 @@ struct SettlingFacts {
 void add_settling_facts(io::JsonValue& settle, const SettlingFacts& facts);
 
 /// Each stage's share of the time the step has spent, by stage name [-], for the stages that
-/// ran: the fused DEM step times its loops (kick and drift, the list update, pairs, the
-/// per-particle pass with walls, body forces, second kick and check), and only the evaluation
-/// that primes it runs the staged force stages; a stage that never ran is left out rather than
+/// ran: the DEM step times its loops (kick and drift, the list update, pairs, the per-particle
+/// pass with walls, body forces, second kick and check; the reference step, when a test or the
+/// profile benchmark asks for it, its stages); a stage that never ran is left out rather than
 /// reported as 0. `Step` is dem::DemStep or sph::SphStep, `Stage` its stage enum.
 template <class Stage, class Step>
 io::JsonValue stage_shares(const Step& step) {

@@ -31,7 +31,11 @@ Wrench ParticleCargo::advance(double t_end, const MotionFunction& motion, double
     for (std::size_t k = 1; k <= n; ++k) {
         const double t = k == n ? t_end : start + static_cast<double>(k) * h;
         const TankMotion m = motion(t);
-        dem_.step(set_, make_frame_loads(m, gravity_world_), h, damping_rate);
+        const FrameLoads loads = make_frame_loads(m, gravity_world_);
+        if (reference_)
+            reference_->step(dem_, set_, loads, h, damping_rate);
+        else
+            dem_.step(set_, loads, h, damping_rate);
         time_ = t;
         ++steps_;
         sum += dem_.wall_wrench();

@@ -4,11 +4,13 @@
 
 #include "cargodyn/core/rigid_motion.hpp"
 #include "cargodyn/dem/dem_step.hpp"
+#include "cargodyn/dem/reference_step.hpp"
 #include "cargodyn/geometry/triangle_mesh.hpp"
 #include "cargodyn/particles/particle_set.hpp"
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 namespace cargodyn::cargo {
 
@@ -41,6 +43,11 @@ public:
     const geometry::TriangleMesh& tank() const { return tank_; }
     const Vec3& gravity_world() const { return gravity_world_; }
 
+    /// Step with the reference implementation from now on (dem::ReferenceStep: stage by stage,
+    /// optionally the scalar pair loop): the oracle of the bit-for-bit tests and the stage
+    /// profile of the benchmark. The results are the same bits.
+    void use_reference_step(dem::ReferencePairs pairs) { reference_ = dem::ReferenceStep(pairs); }
+
     /// Continue from a checkpoint: the particle set already holds the saved state (forces
     /// included); this restores the clock and the contact history (see dem::DemStep::restore).
     void restore(double time, std::span<const Vec3> positions_at_build,
@@ -55,6 +62,7 @@ private:
     double time_ = 0.0;
     std::size_t steps_ = 0;
     bool primed_ = false;
+    std::optional<dem::ReferenceStep> reference_;  ///< set: step with it instead of dem_.step
 };
 
 struct SettlingParams {

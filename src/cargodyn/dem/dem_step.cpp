@@ -1,6 +1,7 @@
 #include "cargodyn/dem/dem_step.hpp"
 
 #include "cargodyn/core/error.hpp"
+#include "cargodyn/dem/dem_step_stages.hpp"
 #include "cargodyn/dem/tangential_spring.hpp"
 
 #include <fmt/core.h>
@@ -59,21 +60,6 @@ particles::NeighborGrid make_grid(const DemConfig& c, const geometry::TriangleMe
 
 double skin_of(const DemConfig& c, double rmax) { return c.skin > 0.0 ? c.skin : 0.4 * rmax; }
 
-/// Times a stage into its slot on destruction.
-class StageTimer {
-  public:
-    StageTimer(std::array<double, static_cast<int>(Stage::count)>& slots, Stage s)
-        : slot_(slots[static_cast<int>(s)]), start_(std::chrono::steady_clock::now()) {}
-    ~StageTimer() {
-        slot_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-
-  private:
-    double& slot_;
-    std::chrono::steady_clock::time_point start_;
-};
-
-
 }  // namespace
 
 DemStep::DemStep(const DemConfig& config, const geometry::TriangleMesh& mesh,
@@ -89,18 +75,40 @@ DemStep::DemStep(const DemConfig& config, const geometry::TriangleMesh& mesh,
 
 void DemStep::prime(ParticleSet& set, const FrameLoads& loads, double damping_rate) {
     prepare_shares(omp_get_max_threads());
-    update_neighbors(set);
+    if (grid_.needs_rebuild(set.x)) reorder_and_rebuild(set);
     for (std::size_t i = 0; i < set.size(); ++i)
         max_drift2_ = std::max(max_drift2_, (set.x[i] - x_at_build_[i]).squaredNorm());
-    compute_forces(set, loads, 0.0, damping_rate);
+    {
+        detail::StageTimer t(stage_seconds_, Stage::pair_forces);
+        pair_forces_batched(set, 0.0);
+    }
+    detail::StageTimer t(stage_seconds_, Stage::per_particle_pass);
+    per_particle_forces(set, loads, 0.0, damping_rate, false);
 }
 
 void DemStep::step(ParticleSet& set, const FrameLoads& loads, double dt, double damping_rate) {
     prepare_shares(omp_get_max_threads());
-    if (config_.staged)
-        staged_step(set, loads, dt, damping_rate);
-    else
-        fused_step(set, loads, dt, damping_rate);
+    bool moved = false;
+    {
+        // first half-kick and drift, and whether the neighbour lists still hold
+        detail::StageTimer t(stage_seconds_, Stage::integrate_first_half);
+        moved = kick_drift_and_test(set, dt);
+    }
+    if (moved) {
+        detail::StageTimer t(stage_seconds_, Stage::update_neighbors);
+        reorder_and_rebuild(set);
+    }
+    scan_limit_ = scan_limit();
+    {
+        detail::StageTimer t(stage_seconds_, Stage::pair_forces);
+        pair_forces_batched(set, dt);
+    }
+    {
+        // wall forces, body forces, second half-kick and the finite check, particle by particle
+        detail::StageTimer t(stage_seconds_, Stage::per_particle_pass);
+        per_particle_forces(set, loads, dt, damping_rate, true);
+    }
+    rebalance();
 }
 
 DemStep::BodyLoad DemStep::body_load_of(const FrameLoads& loads, double damping_rate) {
@@ -110,101 +118,38 @@ DemStep::BodyLoad DemStep::body_load_of(const FrameLoads& loads, double damping_
             loads.angular_acceleration_tank, damping_rate, rotating};
 }
 
-void DemStep::staged_step(ParticleSet& set, const FrameLoads& loads, double dt,
-                          double damping_rate) {
-    {
-        StageTimer t(stage_seconds_, Stage::integrate_first_half);
-        integrate_first_half(set, dt);
-    }
-    {
-        StageTimer t(stage_seconds_, Stage::update_neighbors);
-        update_neighbors(set);
-    }
-    compute_forces(set, loads, dt, damping_rate);
-    {
-        StageTimer t(stage_seconds_, Stage::integrate_second_half);
-        integrate_velocity_half(set, dt);
-    }
-    StageTimer t(stage_seconds_, Stage::check);
-    check(set, Stage::integrate_second_half);
+void DemStep::pair_forces_batched(ParticleSet& set, double dt) {
+    std::visit(
+        [&](const auto& table) {
+            using Law = typename std::decay_t<decltype(table)>::law;
+            if (has_rolling_)
+                add_pair_forces_batched<Law, true>(set, table, dt);
+            else
+                add_pair_forces_batched<Law, false>(set, table, dt);
+        },
+        law_);
 }
 
-void DemStep::fused_step(ParticleSet& set, const FrameLoads& loads, double dt,
-                         double damping_rate) {
-    bool moved = false;
-    {
-        StageTimer t(stage_seconds_, Stage::integrate_first_half);
-        moved = kick_drift_and_test(set, dt);
-    }
-    if (moved) {
-        StageTimer t(stage_seconds_, Stage::update_neighbors);
-        reorder_and_rebuild(set);
-    }
-    scan_limit_ = scan_limit();
+void DemStep::per_particle_forces(ParticleSet& set, const FrameLoads& loads, double dt,
+                                  double damping_rate, bool kick) {
     const BodyLoad load = body_load_of(loads, damping_rate);
     std::visit(
         [&](const auto& table) {
             using Law = typename std::decay_t<decltype(table)>::law;
-            {
-                StageTimer t(stage_seconds_, Stage::pair_forces);
-                if (has_rolling_)
-                    add_pair_forces<Law, true>(set, table, dt);
-                else
-                    add_pair_forces<Law, false>(set, table, dt);
-            }
-            StageTimer t(stage_seconds_, Stage::per_particle_pass);
-            if (has_rolling_)
-                per_particle_pass<Law, true>(set, table, load, dt);
+            if (kick)
+                has_rolling_ ? per_particle_pass<Law, true, true>(set, table, load, dt)
+                             : per_particle_pass<Law, false, true>(set, table, load, dt);
             else
-                per_particle_pass<Law, false>(set, table, load, dt);
+                has_rolling_ ? per_particle_pass<Law, true, false>(set, table, load, dt)
+                             : per_particle_pass<Law, false, false>(set, table, load, dt);
         },
         law_);
-    rebalance();
-}
-
-void DemStep::compute_forces(ParticleSet& set, const FrameLoads& loads, double dt,
-                             double damping_rate) {
-    std::visit(
-        [&](const auto& table) {
-            using Law = typename std::decay_t<decltype(table)>::law;
-            {
-                StageTimer t(stage_seconds_, Stage::pair_forces);
-                if (has_rolling_)
-                    add_pair_forces<Law, true>(set, table, dt);
-                else
-                    add_pair_forces<Law, false>(set, table, dt);
-            }
-            StageTimer t(stage_seconds_, Stage::wall_forces);
-            add_wall_forces<Law>(set, table, dt);
-        },
-        law_);
-    StageTimer t(stage_seconds_, Stage::body_forces);
-    add_body_forces(set, loads, damping_rate);
-}
-
-void DemStep::integrate_velocity_half(ParticleSet& set, double dt) {
-    const std::size_t n = set.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        set.v[i] += (0.5 * dt / set.mass[i]) * set.force[i];
-        set.omega[i] += (0.5 * dt / set.inertia[i]) * set.torque[i];
-    }
-}
-
-void DemStep::integrate_first_half(ParticleSet& set, double dt) {
-    const std::size_t n = set.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        set.v[i] += (0.5 * dt / set.mass[i]) * set.force[i];
-        set.omega[i] += (0.5 * dt / set.inertia[i]) * set.torque[i];
-        set.x[i] += dt * set.v[i];
-    }
 }
 
 bool DemStep::kick_drift_and_test(ParticleSet& set, double dt) {
     const std::size_t n = set.size();
     if (!grid_.built_for(n)) {
-        integrate_first_half(set, dt);
+        detail::kick_and_drift(set, dt);
         return true;
     }
     double drift2 = 0.0;
@@ -222,10 +167,6 @@ bool DemStep::kick_drift_and_test(ParticleSet& set, double dt) {
     }
     max_drift2_ = std::max(max_drift2_, drift2);
     return drift2 > grid_.rebuild_drift2();
-}
-
-void DemStep::update_neighbors(ParticleSet& set) {
-    if (grid_.needs_rebuild(set.x)) reorder_and_rebuild(set);
 }
 
 void DemStep::reorder_and_rebuild(ParticleSet& set) {
@@ -367,130 +308,10 @@ void DemStep::restore(const ParticleSet& set, std::span<const Vec3> positions_at
     rebuild_list(set, positions_at_build, history);
 }
 
-template <class Law, bool rolling, class Table>
-void DemStep::add_pair_forces(ParticleSet& set, const Table& table, double dt) {
-    if (!config_.scalar_pairs) {
-        add_pair_forces_batched<Law, rolling>(set, table, dt);
-        return;
-    }
-    const std::size_t n = set.size();
-    const auto offsets = grid_.offsets();
-    const auto partner = grid_.partner();
-    const Vec3* x = set.x.data();
-    const Vec3* v = set.v.data();
-    const Vec3* w = set.omega.data();
-    const double* radius = set.radius.data();
-    const double* mass = set.mass.data();
-    const double* inertia = set.inertia.data();
-    const std::uint16_t* material = set.material.data();
-    Vec3* spring = spring_.data();
-    std::size_t contacts = 0;
-    overlap_.resize(n);
-    prepare_cross_shares();
-
-    // one evaluation of the law per pair slot, owners in descending order: the owner sums its
-    // share, the partner takes the opposite at once (add_partner_share)
-#pragma omp parallel reduction(+ : contacts)
-    {
-        const int thread = omp_get_thread_num();
-        const auto [first, last] = block_of(Loop::pairs, thread, omp_get_num_threads(), n);
-        const PartnerSink sink{last, &cross_[thread]};
-        const WorkPartition::BusyTimer busy(partition(Loop::pairs));
-        for (std::size_t i = last; i-- > first;) {
-            double largest = 0.0;
-            Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-            for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s) {
-                const std::uint32_t j = partner[s];
-                const Vec3 d = x[i] - x[j];
-                const double range = radius[i] + radius[j];
-                const double dist2 = d.squaredNorm();
-                if (dist2 >= range * range) {
-                    if (spring[s] != Vec3::Zero()) spring[s].setZero();
-                    continue;
-                }
-                ++contacts;
-                const double dist = std::sqrt(dist2);
-                const Vec3 normal = d / dist;  // from j towards i
-                const double overlap = range - dist;
-                largest = std::max(largest, overlap);
-                const double r_eff = radius[i] * radius[j] / range;
-                const double m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
-                const auto& p = table(material[i], material[j]);
-
-                // relative velocity of i's contact point against j's
-                const Vec3 v_rel =
-                    v[i] - v[j] - (radius[i] * w[i] + radius[j] * w[j]).cross(normal);
-                const double vn = v_rel.dot(normal);
-                const Vec3 vt = v_rel - vn * normal;
-                const auto normal_law = Law::evaluate(
-                    p, NormalContact{overlap, dist, radius[i], radius[j], r_eff, m_eff, vn});
-                const Vec3 ft = tangential_force(spring[s], normal, vt, normal_law.kt,
-                                                 normal_law.ct, p.mu, normal_law.friction_load, dt);
-                const Vec3 force = normal_law.normal_force * normal + ft;
-                const Vec3 arm_torque = -normal.cross(ft);
-                f += force;
-                t += radius[i] * arm_torque;
-                Vec3 roll = Vec3::Zero();
-                if constexpr (rolling) {
-                    const double i_eff = inertia[i] * inertia[j] / (inertia[i] + inertia[j]);
-                    if (dt > 0.0)
-                        roll = rolling_torque(w[i] - w[j], p.mu_roll, r_eff,
-                                              normal_law.friction_load, i_eff, dt);
-                    t += roll;
-                }
-                add_partner_share<rolling>(set, sink, j, force, arm_torque, roll);
-            }
-            overlap_[i] = largest;
-            set.force[i] = f;
-            set.torque[i] = t;
-        }
-    }
-    replay_cross_shares<rolling>(set);
-    contacts_ = contacts;
-}
-
 void DemStep::prepare_cross_shares() {
     if (cross_.size() < static_cast<std::size_t>(omp_get_max_threads()))
         cross_.resize(omp_get_max_threads());
     for (auto& c : cross_) c.clear();
-}
-
-namespace {
-
-/// The partner's share of a pair force, -F; the torque of the tangential force is -(n x F_t)
-/// times the particle's own radius on both sides.
-template <bool rolling>
-[[gnu::always_inline]] inline void take_partner_share(ParticleSet& set, std::uint32_t j,
-                                                      const Vec3& force, const Vec3& arm_torque,
-                                                      const Vec3& roll) {
-    set.force[j] -= force;
-    set.torque[j] += set.radius[j] * arm_torque;
-    if constexpr (rolling) set.torque[j] -= roll;
-}
-
-}  // namespace
-
-template <bool rolling>
-[[gnu::always_inline]] inline void DemStep::add_partner_share(ParticleSet& set,
-                                                             const PartnerSink& sink,
-                                                             std::uint32_t j, const Vec3& force,
-                                                             const Vec3& arm_torque,
-                                                             const Vec3& roll) const {
-    if (j < sink.block_end) {
-        take_partner_share<rolling>(set, j, force, arm_torque, roll);
-    } else {
-        // the next thread's particle: it may be adding to it now
-        sink.cross->push_back({j, force, arm_torque, roll});
-    }
-}
-
-template <bool rolling>
-void DemStep::replay_cross_shares(ParticleSet& set) {
-    // thread t's owners precede thread t + 1's, so the buffers in descending thread order, each
-    // in its own (descending owner) order, continue every partner's sequence as one thread would
-    for (std::size_t t = cross_.size(); t-- > 0;)
-        for (const CrossShare& c : cross_[t])
-            take_partner_share<rolling>(set, c.partner, c.force, c.arm_torque, c.roll);
 }
 
 template <class Law, bool rolling, class Table>
@@ -625,91 +446,6 @@ void DemStep::prefetch_wall_history(const ParticleSet& set, std::uint32_t k) con
     __builtin_prefetch(h + sizeof(particles::WallHistory) - 1);
 }
 
-template <class Law, class Table>
-void DemStep::wall_contacts(ParticleSet& set, const Table& table, std::uint32_t i, std::uint32_t k,
-                            double dt, Vec3& force, Vec3& torque) {
-    constexpr int max_contacts = 8;
-    geometry::WallContact contacts[max_contacts];
-    const std::span<const std::uint32_t> candidates(
-        wall_candidates_.data() + wall_candidate_start_[k],
-        wall_candidate_start_[k + 1] - wall_candidate_start_[k]);
-    const int found =
-        walls_.find_contacts(set.x[i], set.radius[i], candidates, contacts, max_contacts);
-    particles::WallHistory& old = set.wall_history[i];
-    particles::WallHistory next;
-    Vec3 on_wall = Vec3::Zero(), moment = Vec3::Zero();
-    const auto& p = table(set.material[i], table.wall());
-
-    for (int c = 0; c < found; ++c) {
-        const geometry::WallContact& contact = contacts[c];
-        if (contact.overlap <= 0.0) continue;
-        overlap_[i] = std::max(overlap_[i], contact.overlap);
-
-        // spring carried by the same feature last step, else a new contact
-        Vec3 spring = Vec3::Zero();
-        for (int h = 0; h < old.count; ++h)
-            if (old.feature[h] == contact.feature) spring = old.spring[h];
-
-        const Vec3& normal = contact.normal;  // from the wall towards the centre
-        const Vec3 v_rel = set.v[i] - set.radius[i] * set.omega[i].cross(normal);
-        const double vn = v_rel.dot(normal);
-        const Vec3 vt = v_rel - vn * normal;
-        const double r = set.radius[i];
-        const auto normal_law = Law::evaluate(
-            p, NormalContact{contact.overlap, r - contact.overlap, r, 0.0, r, set.mass[i], vn});
-        const Vec3 ft = tangential_force(spring, normal, vt, normal_law.kt, normal_law.ct, p.mu,
-                                         normal_law.friction_load, dt);
-        const Vec3 f = normal_law.normal_force * normal + ft;
-        force += f;
-        torque += -set.radius[i] * normal.cross(ft);
-        on_wall -= f;
-        moment += contact.point.cross(-f);
-        if (p.mu_roll > 0.0 && dt > 0.0) {
-            // a pure couple on the particle; the wall takes its reaction
-            const Vec3 roll = rolling_torque(set.omega[i], p.mu_roll, set.radius[i],
-                                             normal_law.friction_load, set.inertia[i], dt);
-            torque += roll;
-            moment -= roll;
-        }
-        if (next.count < particles::WallHistory::capacity) {
-            next.feature[next.count] = contact.feature;
-            next.spring[next.count] = spring;
-            ++next.count;
-        }
-    }
-    old = next;
-    wall_force_[i] = on_wall;
-    wall_moment_[i] = moment;
-}
-
-template <class Law, class Table>
-void DemStep::add_wall_forces(ParticleSet& set, const Table& table, double dt) {
-    const std::size_t n = set.size();
-    overlap_.resize(n);
-    const std::size_t m = near_wall_list_.size();
-
-    // only particles near a wall at the last rebuild can touch one (build_wall_candidates); the
-    // others have zero wall force and, from the first wall stage after the rebuild, no history
-    if (clear_far_wall_history_) {
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i)
-            if (!near_wall_[i]) set.wall_history[i].count = 0;
-        clear_far_wall_history_ = false;
-    }
-#pragma omp parallel for schedule(dynamic, 64)
-    for (std::size_t k = 0; k < m; ++k) {
-        const std::uint32_t i = near_wall_list_[k];
-        prefetch_wall_history(set, static_cast<std::uint32_t>(k));
-        wall_contacts<Law>(set, table, i, static_cast<std::uint32_t>(k), dt, set.force[i],
-                           set.torque[i]);
-    }
-    sum_wall_wrench();
-    double largest = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : largest)
-    for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, overlap_[i]);
-    max_overlap_ = largest;
-}
-
 void DemStep::sum_wall_wrench() {
     // fixed-order sums: same bits for any thread count (the particles far from walls add zero)
     Wrench w;
@@ -720,41 +456,14 @@ void DemStep::sum_wall_wrench() {
     wall_wrench_ = w;
 }
 
-[[gnu::always_inline]] inline void DemStep::body_load(const ParticleSet& set, std::size_t i,
-                                                     const BodyLoad& load, Vec3& force,
-                                                     Vec3& torque) {
-    // a_rel = f/m + R^T g - a_O - alpha x r - Omega x (Omega x r) - 2 Omega x v_rel
-    // and for the spin relative to the frame: d(omega)/dt = T/I - alpha - Omega x omega
-    if (!load.rotating) {  // the same terms without the ones that are zero (bar signs of zeros)
-        force += set.mass[i] * (load.gravity - load.damping_rate * set.v[i]);
-        torque += set.inertia[i] * (-(load.damping_rate * set.omega[i]));
-        return;
-    }
-    const Vec3& omega = load.angular_velocity;
-    const Vec3& alpha = load.angular_acceleration;
-    const Vec3& r = set.x[i];
-    const Vec3 a = load.gravity - alpha.cross(r) - omega.cross(omega.cross(r)) -
-                   2.0 * omega.cross(set.v[i]) - load.damping_rate * set.v[i];
-    force += set.mass[i] * a;
-    torque +=
-        set.inertia[i] * (-alpha - omega.cross(set.omega[i]) - load.damping_rate * set.omega[i]);
-}
-
-void DemStep::add_body_forces(ParticleSet& set, const FrameLoads& loads, double damping_rate) {
-    const std::size_t n = set.size();
-    const BodyLoad load = body_load_of(loads, damping_rate);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) body_load(set, i, load, set.force[i], set.torque[i]);
-}
-
-template <class Law, bool rolling, class Table>
+template <class Law, bool rolling, bool kick, class Table>
 void DemStep::per_particle_pass(ParticleSet& set, const Table& table, const BodyLoad& load,
                                 double dt) {
     const std::size_t n = set.size();
     const bool clear_far_history = clear_far_wall_history_;
     double largest = 0.0;
     std::size_t bad = n;
-    // the same operations in the same order as the staged step's add_wall_forces,
+    // the same operations in the same order as the reference step's add_wall_forces,
     // add_body_forces, integrate_velocity_half and check, one particle at a time
 #pragma omp parallel reduction(max : largest) reduction(min : bad)
     {
@@ -771,8 +480,10 @@ void DemStep::per_particle_pass(ParticleSet& set, const Table& table, const Body
             body_load(set, i, load, f, t);
             set.force[i] = f;
             set.torque[i] = t;
-            set.v[i] += (0.5 * dt / set.mass[i]) * f;
-            set.omega[i] += (0.5 * dt / set.inertia[i]) * t;
+            if constexpr (kick) {
+                set.v[i] += (0.5 * dt / set.mass[i]) * f;
+                set.omega[i] += (0.5 * dt / set.inertia[i]) * t;
+            }
             largest = std::max(largest, overlap_[i]);
             if (is_bad(set, i)) bad = std::min(bad, i);
         }
@@ -788,15 +499,6 @@ bool DemStep::is_bad(const ParticleSet& set, std::size_t i) const {
     // as bad); throw_bad() then says which
     const double sum = set.x[i].sum() + set.v[i].sum() + set.omega[i].sum();
     return !std::isfinite(sum) | (overlap_[i] > config_.max_overlap_fraction * set.radius[i]);
-}
-
-void DemStep::check(const ParticleSet& set, Stage after) const {
-    const std::size_t n = set.size();
-    std::size_t bad = n;
-#pragma omp parallel for reduction(min : bad)
-    for (std::size_t i = 0; i < n; ++i)
-        if (is_bad(set, i)) bad = std::min(bad, i);
-    if (bad != n) throw_bad(set, bad, after);
 }
 
 void DemStep::throw_bad(const ParticleSet& set, std::size_t bad, Stage after) const {

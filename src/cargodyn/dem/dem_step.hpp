@@ -13,7 +13,7 @@
 // buffer stored in transpose order and gathered per particle in a second pass: 48 B written per
 // contact and read back once, and the largest traffic of the step (docs/benchmarks.md). The
 // wall wrench is summed from per-particle contributions in index order for the same reason.
-// Everything after the pair forces is per particle, so the fused step (the default) runs it as
+// Everything after the pair forces is per particle, so the production step runs it as
 // one pass: three parallel loops, and barriers, per step instead of eight, and each particle's
 // data read once while it is in cache. Wall queries use a per-particle list of the triangles
 // within radius + skin, made at each neighbour-list rebuild (the wall's Verlet list). The rows of
@@ -47,8 +47,8 @@ enum class Stage {
     body_forces,
     integrate_second_half,
     check,
-    /// The fused step's per-particle pass: partner shares, walls, body forces, second half-kick
-    /// and check in one loop (DemConfig::staged = false).
+    /// The production step's per-particle pass: walls, body forces, second half-kick and check
+    /// in one loop (the reference step, reference_step.hpp, runs them as the stages above).
     per_particle_pass,
     count
 };
@@ -60,13 +60,6 @@ struct DemConfig {
     double skin = 0.0;                        ///< Verlet skin [m]; 0 = 0.4 x largest radius
     double max_overlap_fraction = 0.5;        ///< stop when an overlap exceeds this x radius [-]
     double domain_margin = 0.0;               ///< grid box beyond the mesh bounds [m]; 0 = 2 radii
-    /// false: the fused step, three parallel loops per step (kick and drift with the list check,
-    /// pair forces, one per-particle pass). true: one parallel loop per stage, each timed — the
-    /// stage profile, and the reference the fused step is tested against bit for bit.
-    bool staged = false;
-    /// true: the reference pair loop, one slot at a time; false: the batched loop that runs the
-    /// law in SIMD (pair_batch.hpp), tested against it bit for bit.
-    bool scalar_pairs = false;
 };
 
 /// Tangential-spring history of one particle pair, by particle id (for checkpoints).
@@ -120,6 +113,8 @@ class DemStep {
                  const std::vector<PairHistoryEntry>& history);
 
   private:
+    friend class ReferenceStep;  // the staged oracle runs its stages on this state
+
     /// Gravity and the frame's inertial loads of one step, as body_load() uses them.
     struct BodyLoad {
         Vec3 gravity;           ///< R^T g - a_O [m/s^2, tank frame]
@@ -130,22 +125,20 @@ class DemStep {
     };
     static BodyLoad body_load_of(const FrameLoads& loads, double damping_rate);
 
-    // the two drivers of a step
-    void staged_step(particles::ParticleSet& set, const FrameLoads& loads, double dt,
-                     double damping_rate);
-    void fused_step(particles::ParticleSet& set, const FrameLoads& loads, double dt,
-                    double damping_rate);
-
-    // the stages, each one parallel loop (staged_step, prime)
-    void compute_forces(particles::ParticleSet& set, const FrameLoads& loads, double dt,
-                        double damping_rate);
-    void integrate_velocity_half(particles::ParticleSet& set, double dt);
-    void integrate_first_half(particles::ParticleSet& set, double dt);
-    void update_neighbors(particles::ParticleSet& set);
-    template <class Law, bool rolling, class Table>
-    void add_pair_forces(particles::ParticleSet& set, const Table& table, double dt);
+    // the stages of step(), each one parallel loop
+    /// First half-kick and drift; true when a particle drifted past half the skin.
+    bool kick_drift_and_test(particles::ParticleSet& set, double dt);
+    /// The pair forces of the law in use (the SIMD batch over the half list).
+    void pair_forces_batched(particles::ParticleSet& set, double dt);
     template <class Law, bool rolling, class Table>
     void add_pair_forces_batched(particles::ParticleSet& set, const Table& table, double dt);
+    /// Walls, body forces, second half-kick (when `kick`) and the finite check, particle by
+    /// particle.
+    void per_particle_forces(particles::ParticleSet& set, const FrameLoads& loads, double dt,
+                             double damping_rate, bool kick);
+    template <class Law, bool rolling, bool kick, class Table>
+    void per_particle_pass(particles::ParticleSet& set, const Table& table, const BodyLoad& load,
+                           double dt);
     /// A partner's share of a pair force for a partner outside the owner's thread block.
     struct CrossShare {
         std::uint32_t partner;
@@ -178,19 +171,9 @@ class DemStep {
     template <bool rolling, class Table>
     void apply_batch(particles::ParticleSet& set, ThreadBatch& tb, const PartnerSink& sink,
                      const Table& table, double dt);
-    template <class Law, class Table>
-    void add_wall_forces(particles::ParticleSet& set, const Table& table, double dt);
-    void add_body_forces(particles::ParticleSet& set, const FrameLoads& loads, double damping_rate);
-    void check(const particles::ParticleSet& set, Stage after) const;
 
-    // the fused step's loops
-    bool kick_drift_and_test(particles::ParticleSet& set, double dt);
-    template <class Law, bool rolling, class Table>
-    void per_particle_pass(particles::ParticleSet& set, const Table& table, const BodyLoad& load,
-                           double dt);
-
-    // what one particle does in a stage: the staged and the fused loops call the same code, so
-    // both give the same bits
+    // what one particle does in a stage (dem_step_stages.hpp): the production and the reference
+    // steps call the same code, so both give the same bits
     void prefetch_wall_history(const particles::ParticleSet& set, std::uint32_t k) const;
     template <class Law, class Table>
     void wall_contacts(particles::ParticleSet& set, const Table& table, std::uint32_t i,
@@ -202,7 +185,7 @@ class DemStep {
                                 Stage after) const;
     void sum_wall_wrench();
 
-    /// The fused step's parallel loops, each with its own partition of the particles.
+    /// The production step's parallel loops, each with its own partition of the particles.
     enum class Loop { kick_drift, pairs, per_particle, count };
     /// The particles [first, last) of thread `t` of `threads` in `loop`, from the loop's own
     /// WorkPartition: the loops weigh a particle differently (the kick is the same for all, the
@@ -232,7 +215,7 @@ class DemStep {
     particles::NeighborGrid grid_;
     std::vector<Vec3> x_at_build_;
     double max_drift2_ = 0.0;  ///< largest squared drift of a particle since the build [m^2]
-    /// The pair loops' scan_limit() of this step; infinite (every slot) outside the fused step.
+    /// The pair loops' scan_limit() of this step; infinite (every slot) before the first step().
     double scan_limit_ = std::numeric_limits<double>::infinity();
 
     // per pair slot of the half list, indexed by slot
@@ -254,7 +237,7 @@ class DemStep {
     std::vector<std::uint32_t> wall_candidates_;  ///< triangles within radius + skin at rebuild
     bool clear_far_wall_history_ = false;         ///< the next wall stage empties the far histories
 
-    /// One partition of the particles per parallel loop of the fused step.
+    /// One partition of the particles per parallel loop of step().
     std::array<WorkPartition, static_cast<int>(Loop::count)> partitions_;
     WorkPartition& partition(Loop loop) { return partitions_[static_cast<int>(loop)]; }
 

@@ -9,7 +9,7 @@
 // the results in slot order. Every lane does the scalar loop's operations in the scalar loop's
 // order (no fused multiply-add: the file is built with -ffp-contract=off; sqrt and division are
 // exact in SIMD), so the two give the same bits; the scalar loop stays as the oracle
-// (DemConfig::scalar_pairs; PairBatch.* in tests/unit/dem/pair_batch_test.cpp, BatchedPairs.* in
+// (dem::ReferenceStep with ReferencePairs::scalar; PairBatch.* in tests/unit/dem/pair_batch_test.cpp, BatchedPairs.* in
 // tests/unit/dem/step_variants_test.cpp).
 #pragma once
 

@@ -2,11 +2,12 @@
 // exercises every term (gravity, braking, roll with angular velocity and acceleration, walls,
 // list rebuilds): both give the same bits in every particle field, the wall histories and the
 // wrench. Tolerance: none.
-// - The fused step (three parallel loops per step) against the staged step (one loop per stage):
-//   they run the same per-particle code in the same order.
+// - The production step (DemStep::step: three parallel loops per step) against the reference
+//   step (dem::ReferenceStep: one loop per stage): they run the same per-particle code
+//   (dem_step_stages.hpp) in the same order.
 // - The batched pair loop (the law in SIMD over gathered slots, pair_batch.hpp) against the
-//   scalar pair loop: each lane does the scalar operations in their order, without fused
-//   multiply-add, so any difference is a bug in the gather, the kernel or the scatter.
+//   reference's scalar pair loop: each lane does the scalar operations in their order, without
+//   fused multiply-add, so any difference is a bug in the gather, the kernel or the scatter.
 // - Any thread count against one thread: a particle's pair sum has a fixed sequence, whichever
 //   thread adds which share (DemStep, add_partner_share); with several threads some partners'
 //   shares cross a block boundary and are replayed after the loop, so any difference is a bug
@@ -41,9 +42,11 @@ std::string name_of(const testing::TestParamInfo<Case>& info) {
            (c.two_materials ? "_two_materials" : "") + "_" + std::to_string(c.threads) + "threads";
 }
 
+/// Which step a cargo takes: the production step, or the reference step (stage by stage, with the
+/// batched or, `scalar_pairs`, the scalar pair loop).
 struct Variant {
     bool staged = false;
-    bool scalar_pairs = false;
+    bool scalar_pairs = false;  ///< implies staged: the scalar loop lives in the reference step
 };
 
 cargo::ParticleCargo make_cargo(const Case& c, Variant variant) {
@@ -69,10 +72,13 @@ cargo::ParticleCargo make_cargo(const Case& c, Variant variant) {
         config.materials.push_back(stiff);
         for (std::size_t i = 1; i < particles.size(); i += 2) particles.material[i] = 1;
     }
-    config.staged = variant.staged;
-    config.scalar_pairs = variant.scalar_pairs;
     const double dt = dem::stable_time_step(config, fill.radius, 0.1);
-    return cargo::ParticleCargo(tank, std::move(particles), config, dt);
+    cargo::ParticleCargo cargo(tank, std::move(particles), config, dt);
+    if (variant.scalar_pairs)
+        cargo.use_reference_step(dem::ReferencePairs::scalar);
+    else if (variant.staged)
+        cargo.use_reference_step(dem::ReferencePairs::batched);
+    return cargo;
 }
 
 void expect_same_bits(const cargo::ParticleCargo& a, const cargo::ParticleCargo& b) {
