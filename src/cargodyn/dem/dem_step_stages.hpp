@@ -4,6 +4,7 @@
 // dem/: include it only from those two files.
 #pragma once
 
+#include "cargodyn/core/stage_timer.hpp"
 #include "cargodyn/dem/dem_step.hpp"
 #include "cargodyn/dem/tangential_spring.hpp"
 
@@ -15,19 +16,7 @@
 namespace cargodyn::dem {
 
 namespace detail {
-/// Times a stage into its slot on destruction.
-class StageTimer {
-  public:
-    StageTimer(std::array<double, static_cast<int>(Stage::count)>& slots, Stage s)
-        : slot_(slots[static_cast<int>(s)]), start_(std::chrono::steady_clock::now()) {}
-    ~StageTimer() {
-        slot_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-
-  private:
-    double& slot_;
-    std::chrono::steady_clock::time_point start_;
-};
+using StageTimer = cargodyn::StageTimer<Stage>;
 /// First half-kick and drift of every particle (velocity Verlet).
 inline void kick_and_drift(particles::ParticleSet& set, double dt) {
     const std::size_t n = set.size();

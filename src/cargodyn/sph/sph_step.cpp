@@ -1,6 +1,7 @@
 #include "cargodyn/sph/sph_step.hpp"
 
 #include "cargodyn/core/error.hpp"
+#include "cargodyn/core/stage_timer.hpp"
 #include "cargodyn/sph/boundary_particles.hpp"
 
 #include <fmt/core.h>
@@ -68,19 +69,6 @@ particles::NeighborGrid make_grid(const SphConfig& c, const geometry::TriangleMe
             c.skin_fraction * support};
 }
 
-/// Times a stage into its slot on destruction.
-class StageTimer {
-public:
-    StageTimer(std::array<double, static_cast<int>(Stage::count)>& slots, Stage s)
-        : slot_(slots[static_cast<int>(s)]), start_(std::chrono::steady_clock::now()) {}
-    ~StageTimer() {
-        slot_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-
-private:
-    double& slot_;
-    std::chrono::steady_clock::time_point start_;
-};
 
 const SphConfig& validated(const SphConfig& c) {
     c.validate();
@@ -133,7 +121,7 @@ void SphStep::step(ParticleSet& set, FluidState& fluid, const FrameLoads& mid,
 
     // predictor: half a step with the rates of the start state (sph.md, eq. 10)
     {
-        StageTimer t(stage_seconds_, Stage::integrate);
+        StageTimer<Stage> t(stage_seconds_, Stage::integrate);
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             x0_[i] = set.x[i], v0_[i] = set.v[i], rho0_[i] = fluid.density[i];
@@ -149,7 +137,7 @@ void SphStep::step(ParticleSet& set, FluidState& fluid, const FrameLoads& mid,
 
     // corrector and final extrapolation phi^{n+1} = 2 phi^{n+1/2} - phi^n (sph.md, eq. 11)
     {
-        StageTimer t(stage_seconds_, Stage::integrate);
+        StageTimer<Stage> t(stage_seconds_, Stage::integrate);
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             const Vec3 v_half = v0_[i] + half * acc_[i];
@@ -161,23 +149,23 @@ void SphStep::step(ParticleSet& set, FluidState& fluid, const FrameLoads& mid,
 
     // rates of the end state: the next predictor and the next step size
     evaluate(set, fluid, end, damping_rate, true);
-    StageTimer t(stage_seconds_, Stage::check);
+    StageTimer<Stage> t(stage_seconds_, Stage::check);
     check(set, fluid, Stage::integrate);
 }
 
 void SphStep::evaluate(ParticleSet& set, FluidState& fluid, const FrameLoads& loads,
                        double damping_rate, bool may_sort) {
     {
-        StageTimer t(stage_seconds_, Stage::update_neighbors);
+        StageTimer<Stage> t(stage_seconds_, Stage::update_neighbors);
         update_neighbors(set, fluid, may_sort);
     }
     const Vec3 g_eff = loads.gravity_tank - loads.acceleration_tank;
     {
-        StageTimer t(stage_seconds_, Stage::pair_rates);
+        StageTimer<Stage> t(stage_seconds_, Stage::pair_rates);
         std::visit([&](const auto& k) { pair_rates(set, fluid, k, g_eff); }, kernel_);
     }
     {
-        StageTimer t(stage_seconds_, Stage::wall_forces);
+        StageTimer<Stage> t(stage_seconds_, Stage::wall_forces);
         if (particles_wall_)
             std::visit(
                 [&](const auto& k) {
@@ -188,7 +176,7 @@ void SphStep::evaluate(ParticleSet& set, FluidState& fluid, const FrameLoads& lo
         wall_forces(set);
     }
     {
-        StageTimer t(stage_seconds_, Stage::body_forces);
+        StageTimer<Stage> t(stage_seconds_, Stage::body_forces);
         body_forces(set, loads, damping_rate);
     }
     ++evaluations_;
