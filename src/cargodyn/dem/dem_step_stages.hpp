@@ -61,7 +61,7 @@ template <bool rolling>
 }
 
 template <bool rolling>
-inline void DemStep::replay_cross_shares(particles::ParticleSet& set) {
+void DemStep::replay_cross_shares(particles::ParticleSet& set) {
     // thread t's owners precede thread t + 1's, so the buffers in descending thread order, each
     // in its own (descending owner) order, continue every partner's sequence as one thread would
     for (std::size_t t = cross_.size(); t-- > 0;)
@@ -70,8 +70,11 @@ inline void DemStep::replay_cross_shares(particles::ParticleSet& set) {
 }
 
 
+// not declared inline (a template needs no inline to live in a header): declared inline, GCC
+// inlined it into the per-particle pass and the step at two threads took 4 % longer (20k bed,
+// 0.0563 against 0.0544 us per particle-step, docs/benchmarks.md)
 template <class Law, class Table>
-inline void DemStep::wall_contacts(particles::ParticleSet& set, const Table& table, std::uint32_t i, std::uint32_t k,
+void DemStep::wall_contacts(particles::ParticleSet& set, const Table& table, std::uint32_t i, std::uint32_t k,
                             double dt, Vec3& force, Vec3& torque) {
     constexpr int max_contacts = 8;
     geometry::WallContact contacts[max_contacts];
