@@ -8,7 +8,8 @@
 // cargo whose settled centre of gravity was off the centre plane rolled the truck by 3.4 % (the
 // demo's, from a fill that ended on one side of its last layer).
 // The truck-alone scenarios and the demo (granular and its rigid twin) run here in full; the
-// paper's 7,600-sphere scenarios are checked by `make paper` (docs/results.md).
+// paper's 7,600-sphere and liquid scenarios are checked by `make paper`
+// (tools/check_equilibrium_start.py, the same check; docs/results.md).
 #include "support/cli_runner.hpp"
 #include "support/measured.hpp"
 
