@@ -56,7 +56,7 @@ struct Expected {
 
 template <class Law>
 Expected scalar_law(const PairBatch& b, int e, const typename Law::Pair& p) {
-    // as DemStep::add_pair_forces with scalar_pairs
+    // as the reference step's scalar pair loop (ReferenceStep::scalar_pair_forces)
     const Vec3 d(b.dx[e], b.dy[e], b.dz[e]);
     const double range = b.ri[e] + b.rj[e];
     const double dist = std::sqrt(b.dist2[e]);
