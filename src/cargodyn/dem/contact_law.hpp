@@ -102,4 +102,13 @@ void with_contact_law(const std::string& keyword, F&& f) {
     if (!found) throw_unknown_contact_law(keyword);
 }
 
+/// Calls f(declaration, value) for each parameter of the law named `keyword`, read from `set`.
+template <class F>
+void for_each_law_parameter(const std::string& keyword, const ContactLaws::ParameterSet& set,
+                            F&& f) {
+    with_contact_law(keyword, [&]<class Law>() {
+        for_each_parameter(Law::parameters, std::get<typename Law::Parameters>(set), f);
+    });
+}
+
 }  // namespace cargodyn::dem

@@ -47,6 +47,19 @@ std::string tank_text(const TankConfig& t) {
     return s;
 }
 
+/// " key value unit, key value unit" of a model's declared parameters; `for_each` calls its
+/// argument with each declaration and value (dem::for_each_law_parameter and the like).
+template <class ForEach>
+std::string parameter_list(const ForEach& for_each) {
+    std::string s;
+    const char* separator = " ";
+    for_each([&](const auto& d, double value) {
+        s += fmt::format("{}{} {:g}{}{}", separator, d.key, value, *d.unit ? " " : "", d.unit);
+        separator = ", ";
+    });
+    return s;
+}
+
 std::string liquid_text(const Scenario& scenario) {
     const CargoConfig& c = scenario.cargo;
     const LiquidConfig& l = c.liquid;
@@ -62,14 +75,8 @@ std::string liquid_text(const Scenario& scenario) {
                      l.smoothing_ratio, l.speed_of_sound, l.gamma, l.artificial_viscosity,
                      l.density_diffusion, l.kinematic_viscosity, l.courant);
     s += "\n          wall " + l.wall;
-    sph::with_wall_method(l.wall, [&]<class Method>() {
-        const char* separator = " ";
-        for_each_parameter(Method::parameters,
-                           std::get<typename Method::Parameters>(l.wall_parameters),
-                           [&](const auto& d, double value) {
-                               s += fmt::format("{}{} {:g}", separator, d.key, value);
-                               separator = ", ";
-                           });
+    s += parameter_list([&](const auto& add) {
+        sph::for_each_wall_parameter(l.wall, l.wall_parameters, add);
     });
     if (c.checkpoint) s += fmt::format("\n          checkpoint {}", c.checkpoint->string());
     return s;
@@ -78,17 +85,9 @@ std::string liquid_text(const Scenario& scenario) {
 /// The law and its own parameters, as its leaf declares them ("hertz_mindlin young_modulus 5e+06
 /// Pa, poisson_ratio 0.3").
 std::string law_text(const GranularConfig& g) {
-    std::string s = g.law;
-    dem::with_contact_law(g.law, [&]<class Law>() {
-        const char* separator = " ";
-        for_each_parameter(Law::parameters, std::get<typename Law::Parameters>(g.law_parameters),
-                           [&](const auto& d, double value) {
-                               s += fmt::format("{}{} {:g}{}{}", separator, d.key, value,
-                                                *d.unit ? " " : "", d.unit);
-                               separator = ", ";
-                           });
-    });
-    return s;
+    return g.law + parameter_list([&](const auto& add) {
+               dem::for_each_law_parameter(g.law, g.law_parameters, add);
+           });
 }
 
 std::string cargo_text(const Scenario& scenario) {

@@ -127,10 +127,8 @@ void write_granular(TomlText& t, const GranularConfig& g) {
     t.key("rolling_friction", g.rolling_friction);
     // the law and its own parameters, as its leaf declares them
     t.key("law", g.law);
-    dem::with_contact_law(g.law, [&]<class Law>() {
-        for_each_parameter(Law::parameters, std::get<typename Law::Parameters>(g.law_parameters),
-                           [&](const auto& d, double value) { t.key(d.key, value); });
-    });
+    dem::for_each_law_parameter(g.law, g.law_parameters,
+                                [&](const auto& d, double value) { t.key(d.key, value); });
     if (g.time_step)
         t.key("time_step", *g.time_step);
     else
@@ -153,11 +151,8 @@ void write_liquid(TomlText& t, const LiquidConfig& l) {
     t.key("courant", l.courant);
     // the wall method and its own parameters, as its leaf declares them
     t.key("wall", l.wall);
-    sph::with_wall_method(l.wall, [&]<class Method>() {
-        for_each_parameter(Method::parameters,
-                           std::get<typename Method::Parameters>(l.wall_parameters),
-                           [&](const auto& d, double value) { t.key(d.key, value); });
-    });
+    sph::for_each_wall_parameter(l.wall, l.wall_parameters,
+                                 [&](const auto& d, double value) { t.key(d.key, value); });
 }
 
 void write_cargo(TomlText& t, const CargoConfig& c) {

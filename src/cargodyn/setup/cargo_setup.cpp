@@ -152,9 +152,8 @@ std::uint64_t tank_hash(const Scenario& s) {
 /// The law and its own parameters, every digit ("hertz_mindlin young_modulus=5000000 ...").
 std::string law_parameters_text(const scenario::GranularConfig& g) {
     std::string text = g.law;
-    dem::with_contact_law(g.law, [&]<class Law>() {
-        for_each_parameter(Law::parameters, std::get<typename Law::Parameters>(g.law_parameters),
-                           [&](const auto& d, double v) { text += fmt::format(" {}={}", d.key, v); });
+    dem::for_each_law_parameter(g.law, g.law_parameters, [&](const auto& d, double v) {
+        text += fmt::format(" {}={}", d.key, v);
     });
     return text;
 }
@@ -162,10 +161,8 @@ std::string law_parameters_text(const scenario::GranularConfig& g) {
 /// The wall method and its own parameters, every digit.
 std::string wall_text(const scenario::LiquidConfig& l) {
     std::string text = l.wall;
-    sph::with_wall_method(l.wall, [&]<class Method>() {
-        for_each_parameter(Method::parameters,
-                           std::get<typename Method::Parameters>(l.wall_parameters),
-                           [&](const auto& d, double v) { text += fmt::format(" {}={}", d.key, v); });
+    sph::for_each_wall_parameter(l.wall, l.wall_parameters, [&](const auto& d, double v) {
+        text += fmt::format(" {}={}", d.key, v);
     });
     return text;
 }

@@ -47,4 +47,14 @@ bool with_wall_method(const std::string& keyword, F&& f) {
     return found;
 }
 
+/// Calls f(declaration, value) for each parameter of the wall method named `keyword`, read from
+/// `set`.
+template <class F>
+void for_each_wall_parameter(const std::string& keyword, const WallMethods::ParameterSet& set,
+                             F&& f) {
+    with_wall_method(keyword, [&]<class Method>() {
+        for_each_parameter(Method::parameters, std::get<typename Method::Parameters>(set), f);
+    });
+}
+
 }  // namespace cargodyn::sph
