@@ -2,11 +2,26 @@
 
 #include "cargodyn/vehicle/reference_path.hpp"
 
+#include "cargodyn/core/error.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace cargodyn::vehicle {
+
+namespace {
+
+void require_y_of_x(const ReferencePath& path, const char* query) {
+    if (path.is_circle())
+        throw std::logic_error(std::string("ReferencePath::") + query +
+                               " asked of a circle, which is not a function y(x): use deviation()");
+}
+
+}  // namespace
 
 ReferencePath ReferencePath::straight(double length) {
     ReferencePath p;
@@ -32,7 +47,33 @@ ReferencePath ReferencePath::iso3888_1(double b, double start, double lane_offse
     return p;
 }
 
+ReferencePath ReferencePath::circle(const Vec3& start, double radius) {
+    if (!(radius > 0.0) || !std::isfinite(radius))
+        throw ScenarioError("circle path: radius must be positive and finite [m], found " +
+                            std::to_string(radius));
+    ReferencePath p;
+    p.circle_ = PathCircle{Vec3(start.x(), start.y() + radius, 0.0), radius};
+    p.end_ = std::numeric_limits<double>::infinity();
+    return p;
+}
+
+double ReferencePath::deviation(const Vec3& point) const {
+    if (circle_) {
+        // outside the circle the path lies to the left when driving counter-clockwise
+        return std::hypot(point.x() - circle_->centre.x(), point.y() - circle_->centre.y()) -
+               circle_->radius;
+    }
+    return lateral_position(point.x()) - point.y();
+}
+
+double ReferencePath::curvature_at(const Vec3& point) const {
+    if (circle_) return 1.0 / circle_->radius;
+    const double dy_dx = slope(point.x());
+    return second_derivative(point.x()) / std::pow(1.0 + dy_dx * dy_dx, 1.5);
+}
+
 double ReferencePath::lateral_position(double x) const {
+    require_y_of_x(*this, "lateral_position");
     const auto it = std::upper_bound(knots_.begin(), knots_.end(), x,
                                      [](double v, const std::array<double, 2>& k) { return v < k[0]; });
     if (it == knots_.begin()) return knots_.front()[1];
@@ -44,6 +85,7 @@ double ReferencePath::lateral_position(double x) const {
 }
 
 double ReferencePath::slope(double x) const {
+    require_y_of_x(*this, "slope");
     const auto it = std::upper_bound(knots_.begin(), knots_.end(), x,
                                      [](double v, const std::array<double, 2>& k) { return v < k[0]; });
     if (it == knots_.begin() || it == knots_.end()) return 0.0;
@@ -52,6 +94,19 @@ double ReferencePath::slope(double x) const {
     const double length = b[0] - a[0];
     const double u = (x - a[0]) / length;
     return (b[1] - a[1]) * 0.5 * std::numbers::pi / length * std::sin(std::numbers::pi * u);
+}
+
+double ReferencePath::second_derivative(double x) const {
+    const auto it =
+        std::upper_bound(knots_.begin(), knots_.end(), x,
+                         [](double v, const std::array<double, 2>& k) { return v < k[0]; });
+    if (it == knots_.begin() || it == knots_.end()) return 0.0;
+    const auto& a = *(it - 1);
+    const auto& b = *it;
+    const double length = b[0] - a[0];
+    const double u = (x - a[0]) / length;
+    const double wavenumber = std::numbers::pi / length;
+    return (b[1] - a[1]) * 0.5 * wavenumber * wavenumber * std::cos(std::numbers::pi * u);
 }
 
 void GateMonitor::check(const std::array<Vec3, 4>& corners, double time) {
