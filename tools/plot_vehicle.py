@@ -6,6 +6,10 @@ Reads RUN_DIR/timeseries.csv and summary.json and writes RUN_DIR/figures/*.png:
   braking.png      longitudinal force rear tyre, speed, normalised normal force rear tyre,
                    relative wheel spin rear tyre (Fig. 8)
   lane_change.png  roll angle, lateral position, lateral force rear right tyre (Fig. 11)
+  tilt_table.png   every wheel's normal force against the platform's tilt angle, the lifts
+                   and the static rollover threshold marked
+  steady_circle.png  every wheel's normal force, the roll angle and the steering angle against
+                   the lateral acceleration, the first lift marked
 With several run directories the curves are overlaid and the figures go to the first one.
 """
 import csv
@@ -76,6 +80,76 @@ def lane_change_figure(runs, out, labels=None):
     plt.close(fig)
 
 
+WHEELS = ["front_left", "front_right", "rear_left", "rear_right"]
+
+
+def tilt_table_figure(runs, out, labels=None):
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    styles = ["-", "--", ":", "-."]
+    for i, (columns, summary) in enumerate(runs):
+        tilt = [t * 57.29578 for t in columns["road_tilt"]]
+        for w, colour in zip(WHEELS, ["C0", "C1", "C2", "C3"]):
+            name = w.replace("_", " ")
+            if len(runs) > 1:
+                name += " (%s)" % (labels[i] if labels else summary.get("name", i))
+            ax.plot(tilt, [f / 1000.0 for f in columns[w + "_fz"]], styles[i % 4], color=colour,
+                    label=name)
+            lift = summary.get("lift_angle_deg", {}).get(w)
+            if lift is not None:
+                ax.axvline(lift, color=colour, linestyle=styles[i % 4], alpha=0.5)
+        last = summary.get("last_lift_angle_deg")
+        if last is not None:
+            ax.annotate("rollover %.2f deg\nSRT %.3f g = %.2f m/s$^2$ (%s)" % (
+                last, summary["static_rollover_threshold_g"],
+                summary["srt_lateral_acceleration_m_s2"], summary["srt_verdict"]),
+                xy=(last, 0.0), xytext=(0.03, 0.06 + 0.12 * i), textcoords="axes fraction",
+                fontsize=8, arrowprops=dict(arrowstyle="->", alpha=0.5))
+    ax.set_xlabel("tilt angle of the platform [deg]")
+    ax.set_ylabel("normal force [kN]")
+    ax.set_title("tilt table: wheel normal forces (left side rises)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def steady_circle_figure(runs, out, labels=None):
+    fig, axes = plt.subplots(3, 1, figsize=(8, 10), sharex=True)
+    for i, (columns, summary) in enumerate(runs):
+        name = labels[i] if labels else summary.get("name", str(i))
+        # the manoeuvre proper: from the end of the hold on the circle
+        keep = [k for k, t in enumerate(columns["time"]) if t >= 5.0]
+        ay = [columns["lateral_acceleration"][k] for k in keep]
+        for w, colour in zip(WHEELS, ["C0", "C1", "C2", "C3"]):
+            axes[0].plot(ay, [columns[w + "_fz"][k] / 1000.0 for k in keep], color=colour,
+                         label=w.replace("_", " ") + ("" if len(runs) == 1 else " (%s)" % name))
+        axes[1].plot(ay, [columns["roll"][k] * 57.29578 for k in keep], label=name)
+        axes[2].plot(ay, [columns["steering_angle"][k] * 57.29578 for k in keep], label=name)
+        lift = summary.get("lift_lateral_acceleration_m_s2")
+        if lift is not None:
+            for ax in axes:
+                ax.axvline(lift, color="k", alpha=0.3)
+            axes[0].annotate("first lift (%s): %.2f m/s$^2$ = %.3f g\nroll gradient %.1f deg/g, "
+                             "understeer gradient %.2f deg/g" % (
+                                 summary["first_lift_wheel"], lift,
+                                 summary["lift_lateral_acceleration_g"],
+                                 summary["roll_gradient_deg_per_g"],
+                                 summary["understeer_gradient_deg_per_g"]),
+                             xy=(0.03, 0.06 + 0.14 * i), xycoords="axes fraction", fontsize=8)
+    axes[0].set_title("steady-state circle (%g m): wheel normal forces [kN]" %
+                      runs[0][1].get("circle_radius_m", 0))
+    axes[1].set_title("roll angle [deg]")
+    axes[2].set_title("road-wheel steering angle [deg]")
+    axes[2].set_xlabel("lateral acceleration, speed x yaw rate [m/s$^2$]")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    axes[0].legend(fontsize=8, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
 def main(argv):
     if len(argv) < 2:
         print(__doc__)
@@ -86,6 +160,10 @@ def main(argv):
     kind = runs[0][1]["manoeuvre"]
     if kind == "braking":
         braking_figure(runs, os.path.join(figures, "braking.png"))
+    elif kind == "tilt_table":
+        tilt_table_figure(runs, os.path.join(figures, "tilt_table.png"))
+    elif kind == "steady_state_circle":
+        steady_circle_figure(runs, os.path.join(figures, "steady_circle.png"))
     else:
         lane_change_figure(runs, os.path.join(figures, "lane_change.png"))
     return 0

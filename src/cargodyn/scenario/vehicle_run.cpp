@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/vehicle/truck_mjcf.hpp"
@@ -38,6 +39,60 @@ std::ofstream open_for_writing(const std::filesystem::path& file) {
 
 std::string json_number(double x) { return std::isfinite(x) ? fmt::format("{:.8g}", x) : "null"; }
 
+constexpr double degrees = 180.0 / M_PI;
+
+std::string optional_number(const std::optional<double>& x, double scale = 1.0) {
+    return x ? json_number(*x * scale) : "null";
+}
+
+/// The tilt table's results (ManoeuvreSummary's rollover fields), as the members that follow
+/// "gates_passed" in summary.json.
+std::string rollover_json(const vehicle::ManoeuvreSummary& s, const vehicle::ManoeuvreConfig& m) {
+    std::string lifts;
+    for (int i = 0; i < vehicle::wheel_count; ++i)
+        lifts += fmt::format("{}\"{}\": {}", i ? ", " : "", vehicle::wheel_names[i],
+                             optional_number(s.lift_angle[i], degrees));
+    const bool lifted = s.last_lift_angle.has_value();
+    std::string out;
+    out += fmt::format(",\n  \"tilt_rate_deg_s\": {}", json_number(m.tilt_rate * degrees));
+    out += fmt::format(",\n  \"max_tilt_angle_deg\": {}", json_number(m.max_tilt_angle * degrees));
+    out += fmt::format(",\n  \"lift_angle_deg\": {{{}}}", lifts);
+    out += fmt::format(",\n  \"first_lift_wheel\": {}",
+                       s.first_lift_wheel.empty() ? "null" : "\"" + s.first_lift_wheel + "\"");
+    out += fmt::format(",\n  \"first_lift_angle_deg\": {}", optional_number(s.first_lift_angle, degrees));
+    out += fmt::format(",\n  \"last_lift_angle_deg\": {}", optional_number(s.last_lift_angle, degrees));
+    out += fmt::format(",\n  \"static_rollover_threshold_g\": {}",
+                       lifted ? json_number(s.static_rollover_threshold) : "null");
+    out += fmt::format(",\n  \"srt_lateral_acceleration_m_s2\": {}",
+                       lifted ? json_number(s.srt_lateral_acceleration) : "null");
+    out += fmt::format(",\n  \"srt_threshold_m_s2\": {}", json_number(s.srt_threshold));
+    const char* verdict = lifted       ? (s.srt_passed ? "pass" : "fail")
+                          : s.srt_passed ? "pass (no rollover up to the limit angle)"
+                                         : "undetermined (no rollover up to a limit angle below the threshold's)";
+    out += fmt::format(",\n  \"srt_verdict\": \"{}\"", verdict);
+    return out;
+}
+
+/// The steady-state circle's results, as the members that follow "gates_passed".
+std::string circle_json(const vehicle::ManoeuvreSummary& s, const vehicle::ManoeuvreConfig& m) {
+    const double g = standard_gravity;
+    std::string out;
+    out += fmt::format(",\n  \"circle_radius_m\": {}", json_number(m.circle_radius));
+    out += fmt::format(",\n  \"end_reason\": \"{}\"", s.end_reason);
+    out += fmt::format(",\n  \"first_lift_wheel\": {}",
+                       s.first_lift_wheel.empty() ? "null" : "\"" + s.first_lift_wheel + "\"");
+    out += fmt::format(",\n  \"lift_lateral_acceleration_m_s2\": {}",
+                       optional_number(s.first_lift_lateral_acceleration));
+    out += fmt::format(",\n  \"lift_lateral_acceleration_g\": {}",
+                       optional_number(s.first_lift_lateral_acceleration, 1.0 / g));
+    out += fmt::format(",\n  \"roll_gradient_deg_per_g\": {}", json_number(s.roll_gradient * degrees * g));
+    out += fmt::format(",\n  \"understeer_gradient_deg_per_g\": {}",
+                       json_number(s.understeer_gradient * degrees * g));
+    out += fmt::format(",\n  \"gradient_range_m_s2\": [{}, {}]", json_number(m.gradient_range[0]),
+                       json_number(m.gradient_range[1]));
+    return out;
+}
+
 }  // namespace
 
 void write_vehicle_timeseries(const vehicle::ManoeuvreResult& result,
@@ -50,7 +105,7 @@ void write_vehicle_timeseries(const vehicle::ManoeuvreResult& result,
             ",{0}_fz[N],{0}_fx[N],{0}_fy[N],{0}_fz_norm[-],{0}_spin[rad/s],{0}_spin_rel[-],"
             "{0}_slip_ratio[-],{0}_slip_angle[rad],{0}_locked[-]",
             w);
-    out << ",steering_angle[rad],path_deviation[m],lateral_acceleration[m/s^2]\n";
+    out << ",steering_angle[rad],path_deviation[m],lateral_acceleration[m/s^2],road_tilt[rad]\n";
     const auto f = [precision](double x) { return fmt::format("{:.{}g}", x, precision); };
     for (const vehicle::Sample& s : result.samples) {
         std::string row = f(s.time);
@@ -66,7 +121,7 @@ void write_vehicle_timeseries(const vehicle::ManoeuvreResult& result,
             row += w.is_locked ? ",1" : ",0";
         }
         row += "," + f(s.steering_angle) + "," + f(s.path_deviation) + "," +
-               f(s.lateral_acceleration) + "\n";
+               f(s.lateral_acceleration) + "," + f(s.road_tilt) + "\n";
         out << row;
     }
     if (!out) throw IoError(fmt::format("{}: write failed", file.string()));
@@ -116,6 +171,8 @@ void write_vehicle_summary(const VehicleScenario& sc, const vehicle::ManoeuvreRe
         << fmt::format("  \"gates_hit\": [{}],\n", gates)
         << fmt::format("  \"worst_gate_excursion_m\": {},\n", json_number(s.worst_gate_excursion))
         << fmt::format("  \"gates_passed\": {}", s.gates_passed ? "true" : "false")
+        << (s.kind == "tilt_table" ? rollover_json(s, m) : std::string())
+        << (s.kind == "steady_state_circle" ? circle_json(s, m) : std::string())
         << (provenance.empty() ? std::string() : fmt::format(",\n  \"provenance\": {}", provenance)) << "\n}\n";
     if (!out) throw IoError(fmt::format("{}: write failed", file.string()));
 }

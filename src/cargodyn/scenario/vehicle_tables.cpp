@@ -69,6 +69,36 @@ void read_axle(TableReader& r, AxleParameters& a) {
     r.finish();
 }
 
+/// The tilt table's keys of [manoeuvre] (kind = "tilt_table"); angles in degrees.
+void read_tilt_table(TableReader& m, vehicle::ManoeuvreConfig& mc) {
+    constexpr double deg = std::numbers::pi / 180.0;
+    mc.tilt_start_time = m.number("tilt_start_time", mc.tilt_start_time, Range::non_negative("s"));
+    mc.tilt_rate = m.number("tilt_rate_deg_s", mc.tilt_rate / deg, Range{0.0, 10.0, true, false, "deg/s"}) * deg;
+    mc.max_tilt_angle =
+        m.number("max_tilt_angle_deg", mc.max_tilt_angle / deg, Range{0.0, 60.0, true, false, "deg"}) * deg;
+    mc.lift_threshold = m.number("lift_threshold", mc.lift_threshold, Range{0.0, 0.5, true, false, ""});
+    mc.lift_time = m.number("lift_time", mc.lift_time, Range::positive("s"));
+    mc.lift_hold = m.number("lift_hold", mc.lift_hold, Range::non_negative("s"));
+    mc.parking_brake_torque =
+        m.number("parking_brake_torque", mc.parking_brake_torque, Range::non_negative("N m"));
+    mc.srt_threshold = m.number("srt_threshold", mc.srt_threshold, Range::positive("m/s^2"));
+}
+
+/// The steady-state circle's keys of [manoeuvre] (kind = "steady_state_circle").
+void read_circle(TableReader& m, vehicle::ManoeuvreConfig& mc) {
+    mc.circle_radius = m.number("circle_radius", mc.circle_radius, Range::closed(10.0, 1000.0, "m"));
+    mc.circle_hold = m.number("circle_hold", mc.circle_hold, Range::non_negative("s"));
+    mc.lateral_acceleration_rate =
+        m.number("lateral_acceleration_rate", mc.lateral_acceleration_rate, Range::positive("m/s^3"));
+    mc.max_path_deviation = m.number("max_path_deviation", mc.max_path_deviation, Range::positive("m"));
+    mc.gradient_range[0] = m.number("gradient_min", mc.gradient_range[0], Range::non_negative("m/s^2"));
+    mc.gradient_range[1] = m.number("gradient_max", mc.gradient_range[1], Range::positive("m/s^2"));
+    if (!(mc.gradient_range[1] > mc.gradient_range[0]))
+        m.fail("gradient_max", "a lateral acceleration above gradient_min", fmt::format("{}", mc.gradient_range[1]));
+    mc.lift_threshold = m.number("lift_threshold", mc.lift_threshold, Range{0.0, 0.5, true, false, ""});
+    mc.lift_time = m.number("lift_time", mc.lift_time, Range::positive("s"));
+}
+
 /// Run the physical-consistency check and report it against the file.
 void check_consistent(const TruckParameters& t, const std::filesystem::path& file) {
     try {
@@ -132,10 +162,12 @@ vehicle::TruckParameters load_truck_parameters(const std::filesystem::path& file
     t.outline.front_overhang = ol.number("front_overhang", Range::non_negative("m"));
     t.outline.rear_overhang = ol.number("rear_overhang", Range::non_negative("m"));
     ol.finish();
+    // a validation option: the suspension and tyres made rigid (TruckParameters::rigid)
+    const bool rigid = r.boolean("rigid", false);
     r.finish();
 
     check_consistent(t, file);
-    return t;
+    return rigid ? vehicle::make_rigid(t) : t;
 }
 
 bool is_vehicle_scenario(const std::filesystem::path& scenario_file) {
@@ -160,8 +192,10 @@ VehicleScenario read_vehicle_scenario(const toml::table& root, const std::filesy
 
     // [run]: only the keys the vehicle run uses (scenario::load_scenario reads the whole table)
     double duration = s.manoeuvre.time_limit;
+    bool has_duration = false;
     if (auto run = top.table("run")) {
         s.name = run->string("name", s.name);
+        has_duration = run->has("duration");
         duration = run->number("duration", duration, Range::positive("s"));
     }
     s.figures = output.figures;
@@ -182,22 +216,36 @@ VehicleScenario read_vehicle_scenario(const toml::table& root, const std::filesy
         read_body(*cargo, s.truck.tank.cargo);
     }
     if (v.has("timestep")) s.truck.timestep = v.number("timestep", Range{0.0, 2e-3, true, false, "s"});
+    // the vehicle file's validation option, for this scenario only
+    if (v.boolean("rigid", false) && !s.truck.rigid) s.truck = vehicle::make_rigid(s.truck);
     v.finish();
     check_consistent(s.truck, file);
 
     // [manoeuvre]
     TableReader m = *top.table("manoeuvre");
     vehicle::ManoeuvreConfig& mc = s.manoeuvre;
-    const std::string kind = m.keyword("kind", {"braking", "double_lane_change", "straight"});
-    mc.kind = kind == "braking" ? vehicle::ManoeuvreKind::braking
-              : kind == "double_lane_change" ? vehicle::ManoeuvreKind::double_lane_change
-                                             : vehicle::ManoeuvreKind::straight;
-    if (m.has("entry_speed_kmh") && m.has("entry_speed"))
-        m.fail("entry_speed_kmh", "either entry_speed [m/s] or entry_speed_kmh, not both", "both");
-    if (m.has("entry_speed_kmh"))
-        mc.entry_speed = m.number("entry_speed_kmh", Range::closed(0.0, 150.0, "km/h")) / 3.6;
-    else
-        mc.entry_speed = m.number("entry_speed", Range::closed(0.0, 40.0, "m/s"));
+    const std::string kind =
+        m.keyword("kind", {"braking", "double_lane_change", "straight", "tilt_table", "steady_state_circle"});
+    mc.kind = kind == "braking"               ? vehicle::ManoeuvreKind::braking
+              : kind == "double_lane_change"  ? vehicle::ManoeuvreKind::double_lane_change
+              : kind == "tilt_table"          ? vehicle::ManoeuvreKind::tilt_table
+              : kind == "steady_state_circle" ? vehicle::ManoeuvreKind::steady_state_circle
+                                              : vehicle::ManoeuvreKind::straight;
+    if (mc.kind == vehicle::ManoeuvreKind::tilt_table) {
+        // the truck stands: no entry speed (an entry_speed key is reported as unknown)
+        mc.entry_speed = 0.0;
+        read_tilt_table(m, mc);
+        // long enough to reach the limit angle, unless the scenario says otherwise
+        if (!has_duration)
+            duration = mc.tilt_start_time + mc.max_tilt_angle / mc.tilt_rate + 2.0 * mc.lift_hold + 1.0;
+    } else {
+        if (m.has("entry_speed_kmh") && m.has("entry_speed"))
+            m.fail("entry_speed_kmh", "either entry_speed [m/s] or entry_speed_kmh, not both", "both");
+        if (m.has("entry_speed_kmh"))
+            mc.entry_speed = m.number("entry_speed_kmh", Range::closed(0.0, 150.0, "km/h")) / 3.6;
+        else
+            mc.entry_speed = m.number("entry_speed", Range::closed(0.0, 40.0, "m/s"));
+    }
     mc.time_limit = m.number("time_limit", duration, Range::positive("s"));
     mc.road_friction = m.number("road_friction", mc.road_friction, Range{0.0, 2.0, true, false, ""});
     mc.settle_time = m.number("settle_time", mc.settle_time, Range::closed(0.0, 60.0, "s"));
@@ -214,6 +262,7 @@ VehicleScenario read_vehicle_scenario(const toml::table& root, const std::filesy
         mc.brake_start_time = m.number("brake_start_time", mc.brake_start_time, Range::non_negative("s"));
         mc.standstill_speed = m.number("standstill_speed", mc.standstill_speed, Range::positive("m/s"));
     }
+    if (mc.kind == vehicle::ManoeuvreKind::steady_state_circle) read_circle(m, mc);
     if (mc.kind == vehicle::ManoeuvreKind::double_lane_change) {
         mc.run_up = m.number("run_up", mc.run_up, Range::non_negative("m"));
         mc.lane_offset = m.number("lane_offset", mc.lane_offset, Range::positive("m"));

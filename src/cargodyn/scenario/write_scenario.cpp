@@ -239,6 +239,7 @@ void write_vehicle(TomlText& t, const VehicleScenario& v) {
     t.key("file", v.vehicle_file);
     if (v.mjcf) t.key("mjcf", *v.mjcf);
     t.key("timestep", v.truck.timestep);
+    if (v.truck.rigid) t.key("rigid", true);  // made rigid once, whoever asked for it
     // the equivalent rigid cargo as the run has it (the vehicle file's, or the scenario's own)
     t.table("vehicle.cargo");
     write_body(t, v.truck.tank.cargo);
@@ -250,9 +251,14 @@ void write_manoeuvre(TomlText& t, const vehicle::ManoeuvreConfig& m) {
         case vehicle::ManoeuvreKind::braking: t.key("kind", "braking"); break;
         case vehicle::ManoeuvreKind::double_lane_change: t.key("kind", "double_lane_change"); break;
         case vehicle::ManoeuvreKind::straight: t.key("kind", "straight"); break;
+        case vehicle::ManoeuvreKind::tilt_table: t.key("kind", "tilt_table"); break;
+        case vehicle::ManoeuvreKind::steady_state_circle: t.key("kind", "steady_state_circle"); break;
     }
-    // entry_speed allows up to 40 m/s, entry_speed_kmh up to 150 km/h (41.7 m/s)
-    if (m.entry_speed <= 40.0)
+    // entry_speed allows up to 40 m/s, entry_speed_kmh up to 150 km/h (41.7 m/s); the tilt
+    // table's truck stands
+    if (m.kind == vehicle::ManoeuvreKind::tilt_table)
+        ;
+    else if (m.entry_speed <= 40.0)
         t.key("entry_speed", m.entry_speed);
     else
         t.key("entry_speed_kmh", preimage(m.entry_speed, m.entry_speed * 3.6, [](double kmh) { return kmh / 3.6; }));
@@ -268,6 +274,29 @@ void write_manoeuvre(TomlText& t, const vehicle::ManoeuvreConfig& m) {
     if (m.kind == vehicle::ManoeuvreKind::double_lane_change) {
         t.key("run_up", m.run_up);
         t.key("lane_offset", m.lane_offset);
+    }
+    if (m.kind == vehicle::ManoeuvreKind::steady_state_circle) {
+        t.key("circle_radius", m.circle_radius);
+        t.key("circle_hold", m.circle_hold);
+        t.key("lateral_acceleration_rate", m.lateral_acceleration_rate);
+        t.key("max_path_deviation", m.max_path_deviation);
+        t.key("gradient_min", m.gradient_range[0]);
+        t.key("gradient_max", m.gradient_range[1]);
+        t.key("lift_threshold", m.lift_threshold);
+        t.key("lift_time", m.lift_time);
+    }
+    if (m.kind == vehicle::ManoeuvreKind::tilt_table) {
+        // as read_tilt_table reads them
+        const auto to_radians = [](double deg) { return deg * (std::numbers::pi / 180.0); };
+        const auto in_degrees = [&](double rad) { return preimage(rad, rad * 180.0 / std::numbers::pi, to_radians); };
+        t.key("tilt_start_time", m.tilt_start_time);
+        t.key("tilt_rate_deg_s", in_degrees(m.tilt_rate));
+        t.key("max_tilt_angle_deg", in_degrees(m.max_tilt_angle));
+        t.key("lift_threshold", m.lift_threshold);
+        t.key("lift_time", m.lift_time);
+        t.key("lift_hold", m.lift_hold);
+        t.key("parking_brake_torque", m.parking_brake_torque);
+        t.key("srt_threshold", m.srt_threshold);
     }
 }
 

@@ -25,6 +25,8 @@ const char* manoeuvre_keyword(ManoeuvreKind kind) {
         case ManoeuvreKind::braking: return "braking";
         case ManoeuvreKind::double_lane_change: return "double_lane_change";
         case ManoeuvreKind::straight: return "straight";
+        case ManoeuvreKind::tilt_table: return "tilt_table";
+        case ManoeuvreKind::steady_state_circle: return "steady_state_circle";
     }
     return "unknown";
 }
@@ -73,8 +75,9 @@ Sample make_sample(const Truck& truck, const ReferencePath& path) {
     }
     s.steering_angle = truck.steering_angle();
     const Vec3 fa = truck.front_axle_position();
-    s.path_deviation = fa.y() - path.lateral_position(fa.x());
+    s.path_deviation = -path.deviation(fa);
     s.lateral_acceleration = s.speed * s.cardan_rate.z();
+    s.road_tilt = truck.controls().road_tilt;
     return s;
 }
 
@@ -84,9 +87,29 @@ namespace {
 
 ReferencePath make_path(const Truck& truck, const ManoeuvreConfig& m) {
     const double x0 = truck.front_axle_position().x();
-    return m.kind == ManoeuvreKind::double_lane_change
-               ? ReferencePath::iso3888_1(truck.parameters().outline.width, x0 + m.run_up, m.lane_offset)
-               : ReferencePath::straight(1e9);
+    switch (m.kind) {
+        case ManoeuvreKind::double_lane_change:
+            return ReferencePath::iso3888_1(truck.parameters().outline.width, x0 + m.run_up, m.lane_offset);
+        case ManoeuvreKind::steady_state_circle:
+            return ReferencePath::circle(truck.front_axle_position(), m.circle_radius);
+        default:
+            return ReferencePath::straight(1e9);
+    }
+}
+
+/// The driver of a manoeuvre: on the circle with the kinematic steering angle fed forward.
+DriverParameters driver_for(const ManoeuvreConfig& m, DriverParameters d) {
+    if (m.kind == ManoeuvreKind::steady_state_circle) d.curvature_feedforward = true;
+    return d;
+}
+
+/// Least-squares slope of y over x [-].
+double slope_of(const std::vector<std::array<double, 2>>& xy) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (const auto& [x, y] : xy) sx += x, sy += y, sxx += x * x, sxy += x * y;
+    const double n = static_cast<double>(xy.size());
+    const double d = n * sxx - sx * sx;
+    return xy.size() < 2 || d == 0.0 ? 0.0 : (n * sxy - sx * sy) / d;
 }
 
 /// The truck's speed along its heading [m/s].
@@ -107,7 +130,7 @@ Manoeuvre::Manoeuvre(Truck& truck, const ManoeuvreConfig& m, const DriverParamet
           truck.set_speed(m.entry_speed);
           return std::make_shared<const ReferencePath>(make_path(truck, m));
       }()),
-      driver_(driver, *path_, m.entry_speed),
+      driver_(driver_for(m, driver), *path_, m.entry_speed, wheelbase(truck.parameters())),
       gates_(*path_),
       time_limit_(m.time_limit - 0.5 * truck.timestep()),
       sample_every_(std::max(1L, std::lround(1.0 / (m.sample_rate * truck.timestep())))),
@@ -132,14 +155,18 @@ void Manoeuvre::run_to_steady_state(Truck& truck) {
                               total_mass(p) * standard_gravity;
     driver_.preset_drive_torque(0.5 * resistance * p.rear_axle.tyre.unloaded_radius);
     const auto steps = std::lround(config_.settle_time / dt);
+    const bool standing = config_.kind == ManoeuvreKind::tilt_table;
+    if (standing) driver_.preset_drive_torque(0.0);
     for (long k = 0; k < steps; ++k) {
-        // the speed held whatever the manoeuvre asks later, so that it starts at its entry speed
-        driver_.set_speed_hold(true);
+        // the speed held whatever the manoeuvre asks later, so that it starts at its entry speed;
+        // a standing truck on its parking brakes
+        driver_.set_speed_hold(!standing);
         driver_.advance(dt, truck.front_axle_position_at_step_start(), truck.cardan_angles().z(),
                         forward_speed(truck));
         controls_.steering_angle = driver_.steering_angle();
         controls_.drive_torque = {0.0, 0.0, driver_.drive_torque(), driver_.drive_torque()};
         controls_.brake_torque = {};
+        if (standing) controls_.brake_torque.fill(config_.parking_brake_torque);
         truck.set_controls(controls_);
         truck.step();
     }
@@ -159,6 +186,7 @@ void Manoeuvre::before_step(Truck& truck) {
     const Vec3 fa = truck.front_axle_position_at_step_start();
     const double speed = forward_speed(truck);
     const bool braking = m.kind == ManoeuvreKind::braking;
+    const bool standing = m.kind == ManoeuvreKind::tilt_table;
 
     // brake onset: remember where and how fast
     if (braking && t >= m.brake_start_time && !brake_started_) {
@@ -168,7 +196,7 @@ void Manoeuvre::before_step(Truck& truck) {
     }
 
     // driver and controls
-    driver_.set_speed_hold(driver_parameters_.speed_hold && !brake_started_);
+    driver_.set_speed_hold(driver_parameters_.speed_hold && !brake_started_ && !standing);
     driver_.advance(dt, fa, truck.cardan_angles().z(), speed);
     controls_.steering_angle = driver_.steering_angle();
     controls_.drive_torque = {0.0, 0.0, driver_.drive_torque(), driver_.drive_torque()};
@@ -176,7 +204,17 @@ void Manoeuvre::before_step(Truck& truck) {
         controls_.brake_torque[i] =
             braking ? ramped_brake_torque(m.brake_torque[i < 2 ? 0 : 1], t, m.brake_start_time,
                                           truck.parameters().brakes.ramp_time)
-                    : 0.0;
+                    : standing ? m.parking_brake_torque : 0.0;
+    // the tilt table's platform over the coming step: tilting after the level hold, up to the
+    // limit angle, held still while a wheel begins to lift; its angle at the step's middle
+    if (standing) {
+        const bool tilting = t + 0.5 * dt > m.tilt_start_time && t >= hold_until_;
+        const double rate = tilting ? m.tilt_rate : 0.0;
+        const double end = std::min(tilt_ + rate * dt, m.max_tilt_angle);
+        controls_.road_tilt = 0.5 * (tilt_ + end);
+        controls_.road_tilt_rate = (end - tilt_) / dt;
+        tilt_ = end;
+    }
     truck.set_controls(controls_);
 }
 
@@ -213,6 +251,10 @@ void Manoeuvre::after_step(Truck& truck) {
             std::max(summary.peak_lateral_acceleration, std::abs(s.lateral_acceleration));
     }
 
+    if (m.kind == ManoeuvreKind::tilt_table || m.kind == ManoeuvreKind::steady_state_circle)
+        monitor_lift(truck);
+    if (m.kind == ManoeuvreKind::steady_state_circle) drive_circle(truck);
+
     // end conditions
     const Vec3 v_now = truck.velocity();
     const double speed_now = std::hypot(v_now.x(), v_now.y());
@@ -229,6 +271,90 @@ void Manoeuvre::after_step(Truck& truck) {
     }
 }
 
+void Manoeuvre::monitor_lift(const Truck& truck) {
+    const ManoeuvreConfig& m = config_;
+    ManoeuvreSummary& summary = result_.summary;
+    const double t = truck.time();
+    const double tilt = truck.controls().road_tilt;
+    for (int i = 0; i < wheel_count; ++i) {
+        const WheelState& w = truck.wheel(i);
+        if (w.normal_force >= m.lift_threshold * w.static_normal_force) {
+            below_since_[i].reset();  // down again: a lift must last
+            continue;
+        }
+        if (!below_since_[i]) {
+            const Vec3 v = truck.velocity();
+            const double lateral = std::hypot(v.x(), v.y()) * truck.cardan_rates().z();
+            below_since_[i] = std::array<double, 3>{t, tilt, lateral};
+            // a high-side wheel begins to lift: hold the platform, once per wheel, to see
+            // whether the truck still stands at this angle
+            if (m.kind == ManoeuvreKind::tilt_table && i % 2 == 0 && !held_[i]) {
+                held_[i] = true;
+                hold_until_ = t + m.lift_hold;
+            }
+        }
+        if (!summary.lift_angle[i] && t - (*below_since_[i])[0] >= m.lift_time - 0.5 * truck.timestep()) {
+            summary.lift_time[i] = (*below_since_[i])[0];
+            summary.lift_angle[i] = (*below_since_[i])[1];
+            summary.lift_lateral_acceleration[i] = (*below_since_[i])[2];
+        }
+    }
+    if (m.kind == ManoeuvreKind::steady_state_circle) {
+        // the first wheel that lifts, whichever: the dynamic rollover threshold
+        for (int i = 0; i < wheel_count; ++i)
+            if (summary.lift_time[i] && !summary.first_lift_lateral_acceleration) {
+                summary.first_lift_lateral_acceleration = summary.lift_lateral_acceleration[i];
+                summary.first_lift_wheel = wheel_names[i];
+                summary.end_reason = "wheel lift";
+                done_ = true;
+            }
+        return;
+    }
+    // the high (left) side: wheels 0 and 2; the run ends when both have lifted or at the limit
+    const auto& front = summary.lift_angle[0];
+    const auto& rear = summary.lift_angle[2];
+    if ((front || rear) && !summary.first_lift_angle) {
+        const bool front_first = front && (!rear || *front <= *rear);
+        summary.first_lift_angle = front_first ? *front : *rear;
+        summary.first_lift_wheel = wheel_names[front_first ? 0 : 2];
+    }
+    if (front && rear) {
+        summary.last_lift_angle = std::max(*front, *rear);
+        done_ = true;
+    }
+    if (tilt_ >= m.max_tilt_angle && t >= hold_until_ + m.lift_time) done_ = true;
+}
+
+void Manoeuvre::drive_circle(const Truck& truck) {
+    const ManoeuvreConfig& m = config_;
+    const double t = truck.time();
+    // speed for the next step: v^2 = v0^2 + R rate (t - hold), once the hold is over
+    const double ramp = std::max(0.0, t - m.circle_hold);
+    driver_.set_target_speed(
+        std::sqrt(m.entry_speed * m.entry_speed + m.circle_radius * m.lateral_acceleration_rate * ramp));
+    if (!done_ && t > m.circle_hold &&
+        std::abs(path_->deviation(truck.front_axle_position_at_step_start())) > m.max_path_deviation) {
+        result_.summary.end_reason = "radius not held";
+        done_ = true;
+    }
+}
+
+void Manoeuvre::fit_circle_gradients(const Truck& truck) {
+    const ManoeuvreConfig& m = config_;
+    const double l = wheelbase(truck.parameters());
+    std::vector<std::array<double, 2>> roll, understeer;
+    for (const Sample& s : result_.samples) {
+        const double a = s.lateral_acceleration;
+        if (s.time < m.circle_hold || a < m.gradient_range[0] || a > m.gradient_range[1]) continue;
+        // the radius driven, from speed and yaw rate: the Ackermann part of the wheel angle
+        const double radius = s.speed / s.cardan_rate.z();
+        roll.push_back({a, s.cardan.x()});
+        understeer.push_back({a, s.steering_angle - l / radius});
+    }
+    result_.summary.roll_gradient = slope_of(roll);
+    result_.summary.understeer_gradient = slope_of(understeer);
+}
+
 ManoeuvreResult Manoeuvre::finish(const Truck& truck) {
     ManoeuvreSummary& summary = result_.summary;
     if (result_.samples.back().time < truck.time()) result_.samples.push_back(make_sample(truck, *path_));
@@ -236,6 +362,23 @@ ManoeuvreResult Manoeuvre::finish(const Truck& truck) {
     summary.gates_hit = gates_.lanes_hit();
     summary.worst_gate_excursion = gates_.worst_excursion();
     summary.gates_passed = complete_ && summary.gates_hit.empty();
+    if (config_.kind == ManoeuvreKind::steady_state_circle) {
+        fit_circle_gradients(truck);
+        if (summary.end_reason.empty()) summary.end_reason = "time limit";
+    }
+    if (config_.kind == ManoeuvreKind::tilt_table) {
+        summary.srt_threshold = config_.srt_threshold;
+        if (summary.last_lift_angle) {
+            summary.static_rollover_threshold = std::tan(*summary.last_lift_angle);
+            summary.srt_lateral_acceleration =
+                truck.parameters().gravity * summary.static_rollover_threshold;
+        }
+        // nothing lifted up to the limit angle: the threshold is above g tan(limit)
+        const double reached = summary.last_lift_angle ? summary.srt_lateral_acceleration
+                                                       : truck.parameters().gravity *
+                                                             std::tan(config_.max_tilt_angle);
+        summary.srt_passed = reached >= config_.srt_threshold;
+    }
     return std::move(result_);
 }
 

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,7 +15,7 @@
 
 namespace cargodyn::vehicle {
 
-enum class ManoeuvreKind { braking, double_lane_change, straight };
+enum class ManoeuvreKind { braking, double_lane_change, straight, tilt_table, steady_state_circle };
 
 /// Per-wheel brake torques of the paper's load cases 1-3 (Fleissner et al. 2010, Table 4),
 /// read as per-wheel torques: {front, rear} [N m].
@@ -34,7 +35,31 @@ struct ManoeuvreConfig {
     /// Before t = 0 the truck runs straight at the entry speed, speed held, for this long, and
     /// the manoeuvre starts from the steady state it reached [s] (Manoeuvre::Manoeuvre).
     double settle_time = 2.0;
+
+    // tilt table (ISO 16333; UN R111 annex 4): the truck stands braked on a platform that tilts
+    // about the world x axis at ground level, the +y (left) side rising, so the left wheels lift
+    double tilt_start_time = 2.0;            ///< level hold after t = 0, cargo and truck together [s]
+    double tilt_rate = 0.5 * std::numbers::pi / 180.0;  ///< [rad/s]
+    double max_tilt_angle = 45.0 * std::numbers::pi / 180.0;  ///< the run stops here [rad]
+    double lift_threshold = 1e-3;            ///< a wheel has lifted once F_z / F_z,static stays
+    double lift_time = 0.5;                  ///< below this for this long [-, s]
+    /// The platform holds still this long when a high-side wheel begins to lift, so that the
+    /// angle where the truck can no longer stand does not depend on the tilt rate [s]
+    double lift_hold = 3.0;
+    double parking_brake_torque = 20000.0;   ///< on every wheel while the truck stands [N m]
+    double srt_threshold = 4.0;              ///< lateral acceleration asked at the threshold [m/s^2]
+
+    // steady-state circle (ISO 14792, slowly increasing speed): a left-hand circle from the
+    // start, driven at the entry speed for circle_hold, then faster so that v^2 / R rises at
+    // lateral_acceleration_rate, until a wheel lifts or the driver cannot hold the radius
+    double circle_radius = 100.0;            ///< [m]
+    double circle_hold = 5.0;                ///< on the circle at the entry speed first [s]
+    double lateral_acceleration_rate = 0.1;  ///< d(v^2/R)/dt of the target speed [m/s^3]
+    double max_path_deviation = 3.0;         ///< the front axle's radius error that ends it [m]
+    /// lateral accelerations of the linear range, where the roll and understeer gradients are fitted
+    std::array<double, 2> gradient_range = {0.5, 2.5};  ///< [m/s^2]
 };
+
 
 /// One row of the time series.
 struct WheelSample {
@@ -54,6 +79,7 @@ struct Sample {
     double steering_angle;   ///< road-wheel angle [rad]
     double path_deviation;   ///< y of the front-axle centre minus the path's [m]
     double lateral_acceleration;  ///< speed times yaw rate [m/s^2]
+    double road_tilt;             ///< tilt of the road plane about world x [rad]
 };
 
 struct ManoeuvreSummary {
@@ -73,6 +99,27 @@ struct ManoeuvreSummary {
     std::vector<std::string> gates_hit;          ///< lanes whose cone lines were crossed
     double worst_gate_excursion = 0.0;           ///< [m]
     bool gates_passed = false;                   ///< lane change complete and no gate hit
+
+    // rollover: the wheels' lift (F_z below the lift threshold for the lift time), at the tilt
+    // angle where it began
+    std::array<std::optional<double>, wheel_count> lift_angle{};  ///< tilt at lift [rad]
+    std::array<std::optional<double>, wheel_count> lift_time{};   ///< time at lift [s]
+    std::optional<double> first_lift_angle;      ///< the first high-side wheel's [rad]
+    std::optional<double> last_lift_angle;       ///< the last high-side wheel's: the rollover [rad]
+    std::string first_lift_wheel;                ///< wheel_names entry, empty if none lifted
+    /// static rollover threshold tan(last lift angle) [g]; 0 when no wheel lifted by the limit
+    double static_rollover_threshold = 0.0;
+    double srt_lateral_acceleration = 0.0;       ///< g tan(last lift angle) [m/s^2]
+    double srt_threshold = 0.0;                  ///< asked for [m/s^2]
+    bool srt_passed = false;                     ///< srt_lateral_acceleration >= srt_threshold
+
+    // steady-state circle: the lateral acceleration (speed times yaw rate) where the first
+    // wheel began to lift, the dynamic rollover threshold; the gradients of the linear range
+    std::array<std::optional<double>, wheel_count> lift_lateral_acceleration{};  ///< [m/s^2]
+    std::optional<double> first_lift_lateral_acceleration;  ///< [m/s^2]
+    double roll_gradient = 0.0;        ///< d(roll)/d(a_y) [rad/(m/s^2)]
+    double understeer_gradient = 0.0;  ///< d(delta - l/R)/d(a_y) [rad/(m/s^2)]
+    std::string end_reason;            ///< "wheel lift", "radius not held", "time limit"
 };
 
 struct ManoeuvreResult {
@@ -108,6 +155,12 @@ public:
 private:
     /// The steady straight run before t = 0 (see the constructor).
     void run_to_steady_state(Truck& truck);
+    /// Each wheel's lift (F_z below the threshold for the lift time), and the tilt table's end.
+    void monitor_lift(const Truck& truck);
+    /// The steady-state circle's target speed and its end conditions.
+    void drive_circle(const Truck& truck);
+    /// The circle's roll and understeer gradients, fitted over the linear range.
+    void fit_circle_gradients(const Truck& truck);
 
     ManoeuvreConfig config_;
     DriverParameters driver_parameters_;
@@ -121,6 +174,11 @@ private:
     long step_ = 0;              ///< steps taken
     double brake_start_speed_ = 0.0, brake_start_x_ = 0.0;
     bool brake_started_ = false, complete_ = false, done_ = false;
+    /// each wheel's lift that has begun: {time, tilt, lateral acceleration} at its start
+    std::array<std::optional<std::array<double, 3>>, wheel_count> below_since_{};
+    double tilt_ = 0.0;          ///< the tilt table's angle after the last step [rad]
+    double hold_until_ = -1.0;   ///< the platform holds still until then [s]
+    std::array<bool, wheel_count> held_{};  ///< each wheel's lift has had its hold
     double time_ = 0.0;          ///< the truck's time after the last step [s]
 };
 

@@ -69,6 +69,15 @@ public:
 
     explicit SimilarityTyre(const Parameters& parameters);
 
+    /// The tyre with a tread `factor` times stiffer sideways: the lateral relaxation length
+    /// divided by it, so that the lateral tread spring C_Falpha/sigma_alpha is stiffer and the
+    /// cornering stiffness unchanged (make_rigid). Not the longitudinal one: against the wheel's
+    /// spin inertia it would be stiffer than the explicit step allows (omega dt = 0.9 at 100x).
+    static Parameters stiffened(Parameters p, double factor) {
+        p.lateral_relaxation_length /= factor;
+        return p;
+    }
+
     /// Reference curve F_x0(kappa) at F_z0 and mu_0 (Magic Formula) [N].
     double reference_longitudinal_force(double slip_ratio) const;
     /// Reference curve F_y0(alpha) at F_z0 and mu_0 (Magic Formula) [N].

@@ -46,6 +46,12 @@ int find_dof(const mjModel* m, const std::string& joint) {
     return m->jnt_dofadr[find_id(m, mjOBJ_JOINT, joint)];
 }
 
+/// The DOF of a joint a rigid truck does not have (TruckParameters::rigid), or -1.
+int find_optional_dof(const mjModel* m, const std::string& joint) {
+    const int id = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
+    return id < 0 ? -1 : m->jnt_dofadr[id];
+}
+
 /// Body velocity at its frame origin in world coordinates: {angular, linear}.
 std::pair<Vec3, Vec3> body_velocity(const mjModel* m, const mjData* d, int body) {
     mjtNum v[6];
@@ -95,11 +101,11 @@ Truck::Truck(const TruckParameters& parameters, const std::string& mjcf_text)
     }
     n.steering_dof = find_dof(m, mjcf_names::steering_joint);
     n.compliance_dof = find_dof(m, mjcf_names::steering_compliance_joint);
-    n.torsion_dof = find_dof(m, mjcf_names::frame_torsion_joint);
-    n.front_bounce_dof = find_dof(m, "front_axle_bounce");
-    n.front_roll_dof = find_dof(m, "front_axle_roll");
-    n.rear_bounce_dof = find_dof(m, "rear_axle_bounce");
-    n.rear_roll_dof = find_dof(m, "rear_axle_roll");
+    n.torsion_dof = find_optional_dof(m, mjcf_names::frame_torsion_joint);
+    n.front_bounce_dof = find_optional_dof(m, "front_axle_bounce");
+    n.front_roll_dof = find_optional_dof(m, "front_axle_roll");
+    n.rear_bounce_dof = find_optional_dof(m, "rear_axle_bounce");
+    n.rear_roll_dof = find_optional_dof(m, "rear_axle_roll");
     n.x_dof = find_dof(m, "chassis_x");
     n.roll_dof = find_dof(m, "chassis_roll");
     n.roll_qpos = m->jnt_qposadr[find_id(m, mjOBJ_JOINT, "chassis_roll")];
@@ -227,7 +233,11 @@ void Truck::restore_state(const TruckState& s) {
 void Truck::compute_wheel_forces() {
     const mjModel* m = model_;
     mjData* d = data_;
-    const Vec3 up(0.0, 0.0, 1.0);
+    // the road plane through the origin (the tilt table's axis is the world x axis) and the
+    // velocity of its points, which rotate with it
+    const double tilt = controls_.road_tilt;
+    const Vec3 up(0.0, -std::sin(tilt), std::cos(tilt));
+    const Vec3 road_spin(controls_.road_tilt_rate, 0.0, 0.0);
     energy_ = TruckEnergy{d->energy[1], d->energy[0], 0.0, 0.0};
 
     for (int i = 0; i < wheel_count; ++i) {
@@ -243,7 +253,7 @@ void Truck::compute_wheel_forces() {
         const Vec3 heading = tyre_axis.cross(up).normalized();
         const Vec3 lateral = up.cross(heading);
         const Vec3 down = -(up - up.dot(tyre_axis) * tyre_axis).normalized();
-        const double loaded_radius = centre.z() / -down.z();
+        const double loaded_radius = centre.dot(up) / -down.dot(up);
         const Vec3 contact = centre + loaded_radius * down;
         const double deflection = tyre.unloaded_radius - loaded_radius;
 
@@ -266,7 +276,7 @@ void Truck::compute_wheel_forces() {
         // vertical spring-damper against the flat road; no pull when the wheel lifts
         double fz = 0.0;
         if (deflection > 0.0) {
-            const double deflection_rate = v_centre.z() / down.z();
+            const double deflection_rate = (v_centre - road_spin.cross(centre)).dot(up) / down.dot(up);
             fz = std::max(0.0, tyre.vertical_stiffness * deflection +
                                    tyre.vertical_damping * deflection_rate);
             energy_.tyre_spring += 0.5 * tyre.vertical_stiffness * deflection * deflection;
@@ -312,7 +322,10 @@ void Truck::compute_wheel_forces() {
 void Truck::add_damping_and_steering() {
     const Dofs& n = *dofs_;
     mjData* d = data_;
-    const auto damp = [&](int dof, double c) { d->qfrc_applied[dof] -= c * d->qvel[dof]; };
+    // a rigid truck has no suspension or torsion DOF (find_optional_dof gave -1)
+    const auto damp = [&](int dof, double c) {
+        if (dof >= 0) d->qfrc_applied[dof] -= c * d->qvel[dof];
+    };
 
     // suspension dampers (per side c, spacing s: bounce 2c, roll c s^2/2) and frame torsion
     for (const auto& [axle, bounce, roll] :
@@ -459,7 +472,10 @@ Vec3 Truck::front_axle_position() const {
     return p;
 }
 
-double Truck::frame_torsion() const { return data_->qpos[model_->jnt_qposadr[model_->dof_jntid[dofs_->torsion_dof]]]; }
+double Truck::frame_torsion() const {
+    const int dof = dofs_->torsion_dof;
+    return dof < 0 ? 0.0 : data_->qpos[model_->jnt_qposadr[model_->dof_jntid[dof]]];
+}
 
 double Truck::joint_position(const std::string& joint) const {
     return data_->qpos[model_->jnt_qposadr[find_id(model_, mjOBJ_JOINT, joint)]];

@@ -23,6 +23,10 @@ struct TruckControls {
     std::array<double, wheel_count> brake_torque{};    ///< available brake torque [N m], >= 0
     std::array<double, wheel_count> drive_torque{};    ///< wheel drive torque, + forward [N m]
     double road_friction = 0.8;                        ///< mu of the flat road [-]
+    /// The road as a tilt table: a plane rotated by this angle about the world x axis through
+    /// the origin, the +y side raised [rad]; 0 is the flat road z = 0
+    double road_tilt = 0.0;
+    double road_tilt_rate = 0.0;                       ///< its angular velocity about x [rad/s]
 };
 
 /// One wheel during the last step (forces are those applied over that step).

@@ -41,13 +41,15 @@ std::string axle_body(const TruckParameters& t, const AxleParameters& a, double 
     BodyMass beam{a.mass - 2.0 * steering_mass, Vec3(a.position_x, 0.0, wheel_z), a.inertia, Vec3::Zero()};
     std::string s = fmt::format("<body name=\"{}_axle\" pos=\"{}\">\n", tag,
                                 vec(origin - parent_origin));
-    s += fmt::format(
-        "  <joint name=\"{0}_axle_bounce\" type=\"slide\" axis=\"0 0 1\" stiffness=\"{1:.9g}\" "
-        "springref=\"{2:.9g}\"/>\n",
-        tag, bounce_stiffness, -sprung_load / bounce_stiffness);
-    s += fmt::format(
-        "  <joint name=\"{}_axle_roll\" type=\"hinge\" axis=\"1 0 0\" stiffness=\"{:.9g}\"/>\n", tag,
-        roll_stiffness);
+    if (!t.rigid) {  // a rigid truck's axle is welded to the frame
+        s += fmt::format(
+            "  <joint name=\"{0}_axle_bounce\" type=\"slide\" axis=\"0 0 1\" stiffness=\"{1:.9g}\" "
+            "springref=\"{2:.9g}\"/>\n",
+            tag, bounce_stiffness, -sprung_load / bounce_stiffness);
+        s += fmt::format(
+            "  <joint name=\"{}_axle_roll\" type=\"hinge\" axis=\"1 0 0\" stiffness=\"{:.9g}\"/>\n",
+            tag, roll_stiffness);
+    }
     s += "  " + inertial(beam, origin) + "\n";
     s += fmt::format(
         "  <geom type=\"capsule\" fromto=\"0 {0:.6g} {1:.6g} 0 {2:.6g} {1:.6g}\" size=\"0.06\"/>\n",
@@ -152,9 +154,10 @@ std::string make_truck_mjcf(const TruckParameters& t) {
 
     // front frame half on the torsion joint, carrying the front axle
     chassis += fmt::format("  <body name=\"{}\" pos=\"0 0 0\">\n", mjcf_names::front_frame_body);
-    chassis += fmt::format(
-        "    <joint name=\"{}\" type=\"hinge\" axis=\"1 0 0\" stiffness=\"{:.9g}\"/>\n",
-        mjcf_names::frame_torsion_joint, t.frame.torsion_stiffness);
+    if (!t.rigid)
+        chassis += fmt::format(
+            "    <joint name=\"{}\" type=\"hinge\" axis=\"1 0 0\" stiffness=\"{:.9g}\"/>\n",
+            mjcf_names::frame_torsion_joint, t.frame.torsion_stiffness);
     chassis += "    " + inertial(t.frame.front, joint) + "\n";
     chassis += fmt::format(
         "    <geom type=\"box\" pos=\"{}\" size=\"{:.6g} 1.2 0.9\" rgba=\"0.7 0.2 0.2 1\"/>\n",

@@ -65,6 +65,20 @@ Vec3 centre_of_gravity(const TruckParameters& t) {
     return first_moment / m;
 }
 
+TruckParameters make_rigid(TruckParameters t) {
+    t.rigid = true;
+    for (AxleParameters* a : {&t.front_axle, &t.rear_axle}) {
+        a->tyre.vertical_stiffness *= rigid_tyre_factor;
+        // overdamped: the tread force C_Falpha(F_z) atan(rho / sigma) changes with the load at a
+        // held deflection, which feeds energy into the bounce of a wheel near lift; with the
+        // damping scaled like the stiffness the stiff truck's bounce grew on three wheels and
+        // the last wheel lifted 3 % early (32.5 against 33.4 deg); at 10x that it is quasi-static
+        a->tyre.vertical_damping *= 10.0 * rigid_tyre_factor;
+        a->tyre.model = stiffened_tyre(a->tyre.model, rigid_tyre_factor);
+    }
+    return t;
+}
+
 double wheelbase(const TruckParameters& t) { return t.front_axle.position_x - t.rear_axle.position_x; }
 
 void check_truck_parameters(const TruckParameters& t) {

@@ -96,7 +96,22 @@ struct TruckParameters {
     OutlineParameters outline;
     double timestep = 5e-4;          ///< MuJoCo step [s]
     double gravity = standard_gravity;  ///< [m/s^2]
+    /// A rigid truck (validation): no suspension or frame-torsion joints; make_rigid() has made
+    /// its tyres rigid_tyre_factor times stiffer
+    bool rigid = false;
 };
+
+/// How much stiffer make_rigid() makes the tyres (vertical springs and lateral tread) [-]: the
+/// deflections at the tilt table's lift are then below 1 mm (0.1 % of the half track). Not more:
+/// the tread deflection is integrated explicitly from the step's starting velocity, which the
+/// low-speed damping c keeps stable only while the stiffness stays below c / dt (about 440x).
+constexpr double rigid_tyre_factor = 30.0;
+
+/// The same truck made rigid: `rigid` set (make_truck_mjcf leaves out the axles' bounce and roll
+/// joints and the frame torsion), each tyre's vertical stiffness and lateral tread stiffness multiplied
+/// by rigid_tyre_factor, its vertical damping by ten times the factor (overdamped, so that the
+/// slow tilt of a tilt table stays quasi-static). The vehicle-file option `rigid = true`.
+TruckParameters make_rigid(TruckParameters truck);
 
 /// Wheel positions, in the order used by every per-wheel array of the vehicle subsystem.
 enum class WheelPosition { front_left = 0, front_right = 1, rear_left = 2, rear_right = 3 };

@@ -28,6 +28,14 @@ std::unique_ptr<TyreModel> make_tyre_model(const TyreModelParameters& parameters
     return model;
 }
 
+TyreModelParameters stiffened_tyre(const TyreModelParameters& parameters, double factor) {
+    TyreModelParameters stiffer = parameters;
+    visit_tyre_model(parameters, [&]<class Model>(const typename Model::Parameters& p) {
+        stiffer = Model::stiffened(p, factor);
+    });
+    return stiffer;
+}
+
 double rolling_resistance(const TyreModelParameters& parameters) {
     return std::visit([](const auto& p) { return p.rolling_resistance; }, parameters);
 }

@@ -44,6 +44,8 @@ std::unique_ptr<TyreModel> make_tyre_model(const TyreModelParameters& parameters
 /// Rolling-resistance coefficient f_r [-]: every model's Parameters has one; the truck, not the
 /// model, applies it as a road moment against the wheel spin.
 double rolling_resistance(const TyreModelParameters& parameters);
+/// The same model with its tread `factor` times stiffer (each model's static `stiffened`).
+TyreModelParameters stiffened_tyre(const TyreModelParameters& parameters, double factor);
 
 [[noreturn]] void throw_unknown_tyre_model(const std::string& keyword);
 
