@@ -46,6 +46,8 @@ cargodyn_test_folder(validation/sph validation cargodyn_cargo cargodyn_io
                      ENVIRONMENT OMP_NUM_THREADS=1)
 cargodyn_test_folder(validation/cosim validation cargodyn_cosim cargodyn_cargo_models cargodyn_vehicle_scenario
                      ENVIRONMENT OMP_NUM_THREADS=1)
+# the truck on the tilt table with liquid cargo: quasi-static, and the shipped SPH scenarios (*Long)
+cargodyn_test_folder(validation/rollover validation cargodyn_setup cargodyn_cosim cargodyn_vehicle_scenario)
 # the vehicle alone (MuJoCo, no particles); cargodyn_vehicle_scenario is defined in cmake/vehicle.cmake
 cargodyn_test_folder(unit/vehicle unit cargodyn_vehicle_scenario)
 cargodyn_test_folder(validation/vehicle validation cargodyn_vehicle_scenario)
