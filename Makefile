@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test bench validate validation-table paper clean
+.PHONY: all deps configure build demo test bench validate validation-table paper rollover clean
 
 all: build
 
@@ -44,6 +44,11 @@ validation-table: build
 # The paper's manoeuvres, granular and rigid, with their comparisons (docs/results.md).
 paper: build
 	@bash scripts/run-paper-scenarios $(BUILD)
+
+# the rollover study of docs/results.md: the tilt tables of scenarios/rollover/ into
+# results/rollover/ (about 45 min on two cores; ROLLOVER=circle_* for the steady circles)
+rollover: build
+	@bash scripts/run-rollover-study $(BUILD) "$(or $(ROLLOVER),tilt_*)"
 
 clean:
 	@rm -rf $(BUILD)

@@ -7,6 +7,8 @@ Writes into OUT_DIR:
                    relative wheel spin of the rear tyre, as in Fleissner et al. 2010, Figs. 8/9
   lane_change.png  (lane-change runs) roll angle, lateral position, lateral force of the rear
                    right tyre, as in Figs. 11 and 13
+  tilt_table.png   (tilt tables) each wheel's normal force against the tilt angle
+  steady_circle.png  (steady-state circles) normal forces, roll and steering against a_y
   summary.csv      one row per run: the key figures of each summary.json
   summary.md       the same as a Markdown table (also printed)
 Runs of different manoeuvres may be mixed: each figure overlays the runs of its manoeuvre.
@@ -35,7 +37,17 @@ COLUMNS = [
     ("peak LTR rear [-]", None),
     ("peak lateral deviation [m]", "peak_lateral_deviation_m"),
     ("gates passed", "gates_passed"),
+    ("SRT [g]", "static_rollover_threshold_g"),
+    ("lift a_y [g]", "lift_lateral_acceleration_g"),
 ]
+
+# each manoeuvre's figure: (file stem, drawing function); a lane change and a straight run share one
+FIGURES = {
+    "braking": ("braking", plot_vehicle.braking_figure),
+    "tilt_table": ("tilt_table", plot_vehicle.tilt_table_figure),
+    "steady_state_circle": ("steady_circle", plot_vehicle.steady_circle_figure),
+}
+OTHER = ("lane_change", plot_vehicle.lane_change_figure)
 
 
 def cargo_of(run_dir):
@@ -97,10 +109,11 @@ def main(argv):
                          ", ".join("%s: %s" % (d, c) for d, c in commits.items()))
     rows = [row_of(d, r[0], r[1]) for d, r in zip(run_dirs, runs)]
     labels = ["%s, %s" % (row[0], row[1]) for row in rows]
-    for kind, draw in (("braking", plot_vehicle.braking_figure), ("lane_change", plot_vehicle.lane_change_figure)):
-        chosen = [i for i, r in enumerate(runs) if (r[1]["manoeuvre"] == "braking") == (kind == "braking")]
-        if chosen:
-            draw([runs[i] for i in chosen], os.path.join(out, kind + ".png"), [labels[i] for i in chosen])
+    figures = {}
+    for i, r in enumerate(runs):
+        figures.setdefault(FIGURES.get(r[1]["manoeuvre"], OTHER), []).append(i)
+    for (stem, draw), chosen in figures.items():
+        draw([runs[i] for i in chosen], os.path.join(out, stem + ".png"), [labels[i] for i in chosen])
     header = [name for name, _ in COLUMNS]
     with open(os.path.join(out, "summary.csv"), "w", newline="") as f:
         w = csv.writer(f)
