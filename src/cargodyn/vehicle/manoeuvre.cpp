@@ -1,5 +1,6 @@
 // A manoeuvre as the truck's per-step controller: the steady run before t = 0, then driver and
-// controls before each step, monitors and samples after it; run_manoeuvre drives it alone.
+// controls (and the tilt table's platform) before each step, monitors (wheel lift among them)
+// and samples after it; run_manoeuvre drives it alone.
 
 #include "cargodyn/vehicle/manoeuvre.hpp"
 
@@ -153,13 +154,11 @@ void Manoeuvre::run_to_steady_state(Truck& truck) {
     const double resistance = 0.5 * (rolling_resistance(p.front_axle.tyre.model) +
                                      rolling_resistance(p.rear_axle.tyre.model)) *
                               total_mass(p) * standard_gravity;
-    driver_.preset_drive_torque(0.5 * resistance * p.rear_axle.tyre.unloaded_radius);
+    const bool standing = config_.kind == ManoeuvreKind::tilt_table;  // on its parking brakes
+    driver_.preset_drive_torque(standing ? 0.0 : 0.5 * resistance * p.rear_axle.tyre.unloaded_radius);
     const auto steps = std::lround(config_.settle_time / dt);
-    const bool standing = config_.kind == ManoeuvreKind::tilt_table;
-    if (standing) driver_.preset_drive_torque(0.0);
     for (long k = 0; k < steps; ++k) {
-        // the speed held whatever the manoeuvre asks later, so that it starts at its entry speed;
-        // a standing truck on its parking brakes
+        // the speed held whatever the manoeuvre asks later, so that it starts at its entry speed
         driver_.set_speed_hold(!standing);
         driver_.advance(dt, truck.front_axle_position_at_step_start(), truck.cardan_angles().z(),
                         forward_speed(truck));

@@ -1,5 +1,6 @@
 // The manoeuvres a vehicle scenario runs (full braking, ISO 3888-1 double lane change, straight
-// run), the time series they record and the figures of merit they report.
+// run, the ISO 16333 tilt table and the ISO 14792 steady-state circle), the time series they
+// record and the figures of merit they report.
 #pragma once
 
 #include <array>

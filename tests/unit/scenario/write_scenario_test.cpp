@@ -122,7 +122,7 @@ protected:
 
 TEST_F(WriteScenario, EveryShippedScenarioResolvesToItself) {
     int count = 0;
-    for (const auto& e : fs::directory_iterator(source_dir / "scenarios")) {
+    for (const auto& e : fs::recursive_directory_iterator(source_dir / "scenarios")) {  // rollover/ too
         if (e.path().extension() != ".toml") continue;
         SCOPED_TRACE(e.path().string());
         round_trip(e.path());
