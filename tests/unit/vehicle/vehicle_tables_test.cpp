@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "cargodyn/core/error.hpp"
@@ -100,6 +101,15 @@ TEST(VehicleTables, BadManoeuvreTablesAreReported) {
         {"kind = \"braking\"\nentry_speed = \"fast\"\nload_case = 1\n", "string"},
         {"kind = \"double_lane_change\"\nentry_speed = 15.0\nroad_friction = 0.0\n", "road_friction"},
         {"kind = \"double_lane_change\"\nentry_speed = 15.0\ngate_count = 3\n", "gate_count"},
+        // the tilt table's truck stands: an entry speed is not one of its keys
+        {"kind = \"tilt_table\"\nentry_speed = 10.0\n", "entry_speed"},
+        {"kind = \"tilt_table\"\ntilt_rate_deg_s = 0.0\n", "manoeuvre.tilt_rate_deg_s"},
+        {"kind = \"tilt_table\"\nmax_tilt_angle_deg = 75.0\n", "manoeuvre.max_tilt_angle_deg"},
+        {"kind = \"tilt_table\"\nlift_threshold = 0.9\n", "manoeuvre.lift_threshold"},
+        {"kind = \"steady_state_circle\"\nentry_speed = 8.0\ncircle_radius = 5.0\n", "manoeuvre.circle_radius"},
+        {"kind = \"steady_state_circle\"\nentry_speed = 8.0\ngradient_min = 3.0\ngradient_max = 2.0\n",
+         "above gradient_min"},
+        {"kind = \"steady_state_circle\"\nentry_speed = 8.0\ntilt_rate_deg_s = 1.0\n", "tilt_rate_deg_s"},
     };
     for (const Case& c : cases) {
         const fs::path file = write("bad_manoeuvre.toml", scenario_with(c.manoeuvre));
@@ -107,6 +117,35 @@ TEST(VehicleTables, BadManoeuvreTablesAreReported) {
         EXPECT_NE(message.find(c.expected_in_message), std::string::npos) << message;
         EXPECT_NE(message.find(file.string() + ":"), std::string::npos) << message;
     }
+}
+
+TEST(VehicleTables, RolloverManoeuvresReadTheirKeys) {
+    const auto tilt = load_vehicle_scenario(CARGODYN_SOURCE_DIR "/scenarios/vehicle_tilt_table_rigid.toml");
+    EXPECT_EQ(tilt.manoeuvre.kind, vehicle::ManoeuvreKind::tilt_table);
+    EXPECT_EQ(tilt.manoeuvre.entry_speed, 0.0);
+    EXPECT_NEAR(tilt.manoeuvre.tilt_rate, 0.5 * std::numbers::pi / 180.0, 1e-15);
+    EXPECT_EQ(tilt.manoeuvre.road_friction, 1.0);
+    const auto circle = load_vehicle_scenario(CARGODYN_SOURCE_DIR "/scenarios/vehicle_steady_circle_rigid.toml");
+    EXPECT_EQ(circle.manoeuvre.kind, vehicle::ManoeuvreKind::steady_state_circle);
+    EXPECT_EQ(circle.manoeuvre.circle_radius, 100.0);
+    EXPECT_EQ(circle.driver.integral_gain, 0.05);
+}
+
+// rigid = true, in the vehicle file or in a scenario's [vehicle], makes the truck rigid once
+TEST(VehicleTables, RigidOptionStiffensTheTyresOnce) {
+    const auto compliant = load_truck_parameters(CARGODYN_SOURCE_DIR "/models/truck_18t.toml");
+    std::string text = vehicle_file_text();
+    text.replace(text.find("track = 2.0"), 11, "track = 2.0\nrigid = true");
+    const fs::path file = write("rigid_truck.toml", text);
+    const auto rigid = load_truck_parameters(file);
+    EXPECT_TRUE(rigid.rigid);
+    EXPECT_EQ(rigid.front_axle.tyre.vertical_stiffness,
+              vehicle::rigid_tyre_factor * compliant.front_axle.tyre.vertical_stiffness);
+    const fs::path scenario = write("rigid_scenario.toml",
+                                    "[vehicle]\nfile = \"" + file.string() + "\"\nrigid = true\n"
+                                    "[manoeuvre]\nkind = \"tilt_table\"\n");
+    EXPECT_EQ(load_vehicle_scenario(scenario).truck.front_axle.tyre.vertical_stiffness,
+              rigid.front_axle.tyre.vertical_stiffness);
 }
 
 TEST(VehicleTables, MissingVehicleFileIsReported) {
