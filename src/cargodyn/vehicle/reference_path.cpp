@@ -8,12 +8,33 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 namespace cargodyn::vehicle {
 
 namespace {
+
+using Knot = std::array<double, 2>;
+
+/// The first knot beyond x.
+std::vector<Knot>::const_iterator knot_after(const std::vector<Knot>& knots, double x) {
+    return std::upper_bound(knots.begin(), knots.end(), x, [](double v, const Knot& k) { return v < k[0]; });
+}
+
+/// The half-cosine blend between the knots around x: its rise, length and the fraction u of it
+/// at x; none outside the knots.
+struct Blend {
+    double rise, length, u;
+};
+std::optional<Blend> blend_at(const std::vector<Knot>& knots, double x) {
+    const auto it = knot_after(knots, x);
+    if (it == knots.begin() || it == knots.end()) return std::nullopt;
+    const Knot& a = *(it - 1);
+    const Knot& b = *it;
+    return Blend{b[1] - a[1], b[0] - a[0], (x - a[0]) / (b[0] - a[0])};
+}
 
 void require_y_of_x(const ReferencePath& path, const char* query) {
     if (path.is_circle())
@@ -74,39 +95,25 @@ double ReferencePath::curvature_at(const Vec3& point) const {
 
 double ReferencePath::lateral_position(double x) const {
     require_y_of_x(*this, "lateral_position");
-    const auto it = std::upper_bound(knots_.begin(), knots_.end(), x,
-                                     [](double v, const std::array<double, 2>& k) { return v < k[0]; });
+    const auto it = knot_after(knots_, x);
     if (it == knots_.begin()) return knots_.front()[1];
     if (it == knots_.end()) return knots_.back()[1];
-    const auto& a = *(it - 1);
-    const auto& b = *it;
-    const double u = (x - a[0]) / (b[0] - a[0]);
-    return a[1] + (b[1] - a[1]) * 0.5 * (1.0 - std::cos(std::numbers::pi * u));
+    const Blend blend = *blend_at(knots_, x);
+    return (it - 1)->at(1) + blend.rise * 0.5 * (1.0 - std::cos(std::numbers::pi * blend.u));
 }
 
 double ReferencePath::slope(double x) const {
     require_y_of_x(*this, "slope");
-    const auto it = std::upper_bound(knots_.begin(), knots_.end(), x,
-                                     [](double v, const std::array<double, 2>& k) { return v < k[0]; });
-    if (it == knots_.begin() || it == knots_.end()) return 0.0;
-    const auto& a = *(it - 1);
-    const auto& b = *it;
-    const double length = b[0] - a[0];
-    const double u = (x - a[0]) / length;
-    return (b[1] - a[1]) * 0.5 * std::numbers::pi / length * std::sin(std::numbers::pi * u);
+    const auto blend = blend_at(knots_, x);
+    if (!blend) return 0.0;
+    return blend->rise * 0.5 * std::numbers::pi / blend->length * std::sin(std::numbers::pi * blend->u);
 }
 
 double ReferencePath::second_derivative(double x) const {
-    const auto it =
-        std::upper_bound(knots_.begin(), knots_.end(), x,
-                         [](double v, const std::array<double, 2>& k) { return v < k[0]; });
-    if (it == knots_.begin() || it == knots_.end()) return 0.0;
-    const auto& a = *(it - 1);
-    const auto& b = *it;
-    const double length = b[0] - a[0];
-    const double u = (x - a[0]) / length;
-    const double wavenumber = std::numbers::pi / length;
-    return (b[1] - a[1]) * 0.5 * wavenumber * wavenumber * std::cos(std::numbers::pi * u);
+    const auto blend = blend_at(knots_, x);
+    if (!blend) return 0.0;
+    const double wavenumber = std::numbers::pi / blend->length;
+    return blend->rise * 0.5 * wavenumber * wavenumber * std::cos(std::numbers::pi * blend->u);
 }
 
 void GateMonitor::check(const std::array<Vec3, 4>& corners, double time) {
