@@ -42,11 +42,17 @@ vehicle::ManoeuvreSummary run_coupled(scenario::VehicleScenario vehicle, cargo::
     return manoeuvre.finish(truck).summary;
 }
 
-/// A shipped scenario's particle cargo (settled, or from the cache) through its manoeuvre.
-vehicle::ManoeuvreSummary run_scenario(const std::string& name) {
+/// A shipped scenario's particle cargo (settled, or from the cache) through its manoeuvre, and
+/// the cargo's mass (a liquid fill holds whole particles: a few per cent more than asked).
+struct ParticleRun {
+    vehicle::ManoeuvreSummary summary;
+    double mass;
+};
+ParticleRun run_scenario(const std::string& name) {
     const scenario::Scenario s = scenario::load_scenario(rollover / (name + ".toml"));
     const auto cargo = setup::make_cargo_model(s, setup::make_settled_cargo(s, true));
-    return run_coupled(*s.vehicle, *cargo, s.coupling->exchange_interval);
+    const double mass = cargo->properties().mass;
+    return {run_coupled(*s.vehicle, *cargo, s.coupling->exchange_interval), mass};
 }
 
 /// The same scenario's truck and manoeuvre with another cargo model.
@@ -122,15 +128,17 @@ TEST(QuasiStaticRollover, RectangularTankLiquidFallsBelowItsRigidTwin) {
     }
 }
 
-// The SPH liquid in the three-compartment cylinder against the rigid load on the axis (issue 14:
-// the three fills agree with each other and with it within 1 %). Runs the shipped scenarios:
-// 5-10 minutes each on two cores.
+// The SPH liquid in the three-compartment cylinder against a rigid load of the same mass on the
+// axis, on the same tilt table (issue 14: the three fills agree with each other and with it
+// within 1 %). Runs the shipped scenarios: 6-20 minutes each on two cores.
 TEST(RolloverLong, CircularTankSphLiquidActsAtTheAxis) {
-    const double axis = srt(run_rigid_on_axis("tilt_cyl3_liquid_60", 10000.0));
     for (const int fill : {30, 60, 90}) {
-        const double sph = srt(run_scenario("tilt_cyl3_liquid_" + std::to_string(fill)));
-        record_measuredf("%d %%: %.4f g against %.4f g on the axis (ratio %.4f)", fill, sph, axis, sph / axis);
-        EXPECT_NEAR(sph / axis, 1.0, 0.01) << fill << " % fill";
+        const std::string name = "tilt_cyl3_liquid_" + std::to_string(fill);
+        const ParticleRun sph = run_scenario(name);
+        const double axis = srt(run_rigid_on_axis(name, sph.mass));
+        record_measuredf("%d %% (%.0f kg): %.4f g against %.4f g on the axis (ratio %.4f)", fill,
+                         sph.mass, srt(sph.summary), axis, srt(sph.summary) / axis);
+        EXPECT_NEAR(srt(sph.summary) / axis, 1.0, 0.01) << fill << " % fill";
     }
 }
 
@@ -139,10 +147,15 @@ TEST(RolloverLong, CircularTankSphLiquidActsAtTheAxis) {
 TEST(RolloverLong, RectangularTankSphLiquidFollowsItsTiltedFreeSurface) {
     for (const int fill : {30, 60, 90}) {
         const std::string name = "tilt_box1_liquid_" + std::to_string(fill);
-        QuasiStaticLiquidCargo liquid(box_liquid(fill / 100.0));
+        const ParticleRun run = run_scenario(name);
+        // the same liquid: the particles' mass, and the volume they fill at their density
+        QuasiStaticLiquidSpec spec = box_liquid(fill / 100.0 * run.mass / 10000.0);
+        spec.mass = run.mass;
+        QuasiStaticLiquidCargo liquid(spec);
         const double quasi = srt(run_scenario_with(name, liquid));
-        const double sph = srt(run_scenario(name));
-        record_measuredf("%d %%: SPH %.4f g, quasi-static %.4f g (ratio %.4f)", fill, sph, quasi, sph / quasi);
+        const double sph = srt(run.summary);
+        record_measuredf("%d %% (%.0f kg): SPH %.4f g, quasi-static %.4f g (ratio %.4f)", fill,
+                         run.mass, sph, quasi, sph / quasi);
         EXPECT_NEAR(sph / quasi, 1.0, 0.02) << fill << " % fill";
     }
 }
