@@ -5,13 +5,14 @@ Usage: /usr/bin/python3 tools/plot_rollover.py RESULTS_DIR
 Reads RESULTS_DIR/<manoeuvre>_<tank>_<cargo>_<fill>/summary.json (the runs of
 scripts/run-rollover-study) and writes into RESULTS_DIR:
   rollover.csv      one row per run: manoeuvre, tank, cargo, fill, threshold [g] and [m/s^2],
-                    first lifting wheel, verdict, threshold / the rigid twin's
+                    first lifting wheel and its tilt angle, verdict, threshold / the rigid twin's
   rollover.md       the same as a Markdown table
   srt_vs_fill.png   the tilt table's SRT against the fill level, one line per cargo, one panel
                     per tank, UN R111's 4 m/s^2 marked (and the circle's lift, where it ran)
 """
 import csv
 import json
+import math
 import os
 import re
 import sys
@@ -69,13 +70,17 @@ def write_table(runs, folder):
         s = r["summary"]
         ratio = twin_ratio(r, runs)
         verdict = s.get("srt_verdict") if r["manoeuvre"] == "tilt" else s.get("end_reason")
+        first = s.get("first_lift_angle_deg")
         rows.append([r["manoeuvre"], r["tank"], CARGOS[r["cargo"]], r["fill"],
                      "" if r["g"] is None else "%.4f" % r["g"],
                      "" if r["g"] is None else "%.3f" % (r["g"] * G),
-                     s.get("first_lift_wheel") or "", verdict or "",
-                     "" if ratio is None else "%.3f" % ratio])
+                     s.get("first_lift_wheel") or "",
+                     "" if first is None else "%.2f" % first,
+                     "" if first is None else "%.4f" % math.tan(math.radians(first)),
+                     verdict or "", "" if ratio is None else "%.3f" % ratio])
     header = ["manoeuvre", "tank", "cargo", "fill [%]", "threshold [g]", "threshold [m/s^2]",
-              "first lift", "verdict / end", "of the rigid twin"]
+              "first lift", "first lift [deg]", "tan(first lift) [g]", "verdict / end",
+              "of the rigid twin"]
     with open(os.path.join(folder, "rollover.csv"), "w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(header)

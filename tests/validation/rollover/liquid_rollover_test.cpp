@@ -96,9 +96,8 @@ double srt(const vehicle::ManoeuvreSummary& s) {
 // Reference: the pressure on a circular wall acts along its normals, through the axis, so the
 // liquid's resultant passes through the axis at any tilt: a rigid load of the liquid's mass on
 // the axis. The quasi-static liquid in the cylinder (its centroid swings on a circle about the
-// axis, along gravity) must give that load's SRT at 30, 60 and 90 % fill. Tolerance 0.5 %: the
-// same statics; the differences are the rollover's dynamics after the first lift (the liquid's
-// rigid twin in the truck has no rotational inertia, the load on the axis has) and the exchange.
+// axis, along gravity) must give that load's SRT at 30, 60 and 90 % fill. Tolerance 0.1 %: the
+// same statics, through the exchange (measured: equal to 4 digits).
 TEST(QuasiStaticRollover, CircularTankLiquidActsAtTheAxis) {
     const double axis = srt(run_rigid_on_axis("tilt_cyl3_liquid_60", 10000.0));
     for (const int fill : {30, 60, 90}) {
@@ -106,7 +105,7 @@ TEST(QuasiStaticRollover, CircularTankLiquidActsAtTheAxis) {
         const double quasi = srt(run_scenario_with("tilt_cyl3_liquid_" + std::to_string(fill), liquid));
         record_measuredf("%d %%: %.4f g against %.4f g on the axis (ratio %.4f)", fill, quasi, axis,
                          quasi / axis);
-        EXPECT_NEAR(quasi / axis, 1.0, 0.005) << fill << " % fill";
+        EXPECT_NEAR(quasi / axis, 1.0, 0.001) << fill << " % fill";
     }
 }
 
