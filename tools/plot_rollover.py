@@ -95,7 +95,7 @@ def plot(runs, folder):
     tanks = [t for t in TANKS if any(r["tank"] == t for r in runs)]
     if not tanks:
         return
-    fig, axes = plt.subplots(1, len(tanks), figsize=(6.5 * len(tanks), 5), squeeze=False)
+    fig, axes = plt.subplots(1, len(tanks), figsize=(6.5 * len(tanks), 5), squeeze=False, sharey=True)
     for ax, tank in zip(axes[0], tanks):
         for manoeuvre, marker_fill in (("tilt", True), ("circle", False)):
             for cargo in CARGOS:

@@ -84,31 +84,41 @@ WHEELS = ["front_left", "front_right", "rear_left", "rear_right"]
 
 
 def tilt_table_figure(runs, out, labels=None):
+    """One run: every wheel's normal force against the tilt. Several: the high (left) side's
+    load, front and rear wheel, one colour per run, so that the runs stay apart."""
     fig, ax = plt.subplots(figsize=(8, 5.5))
-    styles = ["-", "--", ":", "-."]
+    notes = []
     for i, (columns, summary) in enumerate(runs):
         tilt = [t * 57.29578 for t in columns["road_tilt"]]
-        for w, colour in zip(WHEELS, ["C0", "C1", "C2", "C3"]):
-            name = w.replace("_", " ")
-            if len(runs) > 1:
-                name += " (%s)" % (labels[i] if labels else summary.get("name", i))
-            ax.plot(tilt, [f / 1000.0 for f in columns[w + "_fz"]], styles[i % 4], color=colour,
-                    label=name)
-            lift = summary.get("lift_angle_deg", {}).get(w)
-            if lift is not None:
-                ax.axvline(lift, color=colour, linestyle=styles[i % 4], alpha=0.5)
+        name = labels[i] if labels else summary.get("name", str(i))
+        if len(runs) == 1:
+            for w, colour in zip(WHEELS, ["C0", "C1", "C2", "C3"]):
+                ax.plot(tilt, [f / 1000.0 for f in columns[w + "_fz"]], color=colour,
+                        label=w.replace("_", " "))
+                lift = summary.get("lift_angle_deg", {}).get(w)
+                if lift is not None:
+                    ax.axvline(lift, color=colour, alpha=0.5)
+        else:
+            colour = "C%d" % i
+            for w, style in (("front_left", "-"), ("rear_left", "--")):
+                ax.plot(tilt, [f / 1000.0 for f in columns[w + "_fz"]], style, color=colour,
+                        label="%s, %s" % (name, w.replace("_", " ")))
+            if summary.get("last_lift_angle_deg") is not None:
+                ax.axvline(summary["last_lift_angle_deg"], color=colour, alpha=0.4)
         last = summary.get("last_lift_angle_deg")
         if last is not None:
-            ax.annotate("rollover %.2f deg\nSRT %.3f g = %.2f m/s$^2$ (%s)" % (
-                last, summary["static_rollover_threshold_g"],
-                summary["srt_lateral_acceleration_m_s2"], summary["srt_verdict"]),
-                xy=(last, 0.0), xytext=(0.03, 0.06 + 0.12 * i), textcoords="axes fraction",
-                fontsize=8, arrowprops=dict(arrowstyle="->", alpha=0.5))
+            notes.append("%s: rollover %.2f deg, SRT %.3f g = %.2f m/s$^2$ (%s)" % (
+                name if len(runs) > 1 else "", last, summary["static_rollover_threshold_g"],
+                summary["srt_lateral_acceleration_m_s2"], summary["srt_verdict"]))
+    if notes:
+        ax.text(0.02, 0.03, "\n".join(n.lstrip(": ") for n in notes), transform=ax.transAxes,
+                fontsize=7, va="bottom", bbox=dict(facecolor="white", alpha=0.8, edgecolor="0.8"))
     ax.set_xlabel("tilt angle of the platform [deg]")
     ax.set_ylabel("normal force [kN]")
-    ax.set_title("tilt table: wheel normal forces (left side rises)")
+    ax.set_title("tilt table: wheel normal forces (left side rises)" if len(runs) == 1 else
+                 "tilt table: the high-side wheels' normal forces (left side rises)")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left")
+    ax.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
     fig.savefig(out, dpi=120)
     plt.close(fig)
