@@ -73,9 +73,10 @@ std::string rollover_json(const vehicle::ManoeuvreSummary& s, const vehicle::Man
     return out;
 }
 
-/// The steady-state circle's results, as the members that follow "gates_passed".
-std::string circle_json(const vehicle::ManoeuvreSummary& s, const vehicle::ManoeuvreConfig& m) {
-    const double g = standard_gravity;
+/// The steady-state circle's results, as the members that follow "gates_passed"; accelerations
+/// in g of the truck's gravity g [m/s^2].
+std::string circle_json(const vehicle::ManoeuvreSummary& s, const vehicle::ManoeuvreConfig& m,
+                        double g) {
     std::string out;
     out += fmt::format(",\n  \"circle_radius_m\": {}", json_number(m.circle_radius));
     out += fmt::format(",\n  \"end_reason\": \"{}\"", s.end_reason);
@@ -172,7 +173,7 @@ void write_vehicle_summary(const VehicleScenario& sc, const vehicle::ManoeuvreRe
         << fmt::format("  \"worst_gate_excursion_m\": {},\n", json_number(s.worst_gate_excursion))
         << fmt::format("  \"gates_passed\": {}", s.gates_passed ? "true" : "false")
         << (s.kind == "tilt_table" ? rollover_json(s, m) : std::string())
-        << (s.kind == "steady_state_circle" ? circle_json(s, m) : std::string())
+        << (s.kind == "steady_state_circle" ? circle_json(s, m, sc.truck.gravity) : std::string())
         << (provenance.empty() ? std::string() : fmt::format(",\n  \"provenance\": {}", provenance)) << "\n}\n";
     if (!out) throw IoError(fmt::format("{}: write failed", file.string()));
 }

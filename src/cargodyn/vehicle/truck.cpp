@@ -273,7 +273,7 @@ void Truck::compute_wheel_forces() {
         k.rolling_velocity = spin * effective_radius;
         k.friction = controls_.road_friction;
 
-        // vertical spring-damper against the flat road; no pull when the wheel lifts
+        // vertical spring-damper against the road plane; no pull when the wheel lifts
         double fz = 0.0;
         if (deflection > 0.0) {
             const double deflection_rate = (v_centre - road_spin.cross(centre)).dot(up) / down.dot(up);

@@ -22,7 +22,7 @@ struct TruckControls {
     double steering_angle = 0.0;                       ///< actuator road-wheel angle [rad]
     std::array<double, wheel_count> brake_torque{};    ///< available brake torque [N m], >= 0
     std::array<double, wheel_count> drive_torque{};    ///< wheel drive torque, + forward [N m]
-    double road_friction = 0.8;                        ///< mu of the flat road [-]
+    double road_friction = 0.8;                        ///< mu of the road [-]
     /// The road as a tilt table: a plane rotated by this angle about the world x axis through
     /// the origin, the +y side raised [rad]; 0 is the flat road z = 0
     double road_tilt = 0.0;

@@ -102,14 +102,15 @@ struct TruckParameters {
 };
 
 /// How much stiffer make_rigid() makes the tyres (vertical springs and lateral tread) [-]: the
-/// deflections at the tilt table's lift are then below 1 mm (0.1 % of the half track). Not more:
+/// deflections at the tilt table's lift are then about 2 mm (0.2 % of the half track). Not more:
 /// the tread deflection is integrated explicitly from the step's starting velocity, which the
-/// low-speed damping c keeps stable only while the stiffness stays below c / dt (about 440x).
+/// low-speed damping c keeps stable only while the stiffness stays below c / dt (about 440x),
+/// and at 100x the truck's bounce on three wheels grew before the last lift.
 constexpr double rigid_tyre_factor = 30.0;
 
 /// The same truck made rigid: `rigid` set (make_truck_mjcf leaves out the axles' bounce and roll
-/// joints and the frame torsion), each tyre's vertical stiffness and lateral tread stiffness multiplied
-/// by rigid_tyre_factor, its vertical damping by ten times the factor (overdamped, so that the
+/// joints and the frame torsion), each tyre's vertical and lateral tread stiffness multiplied by
+/// rigid_tyre_factor, its vertical damping by ten times the factor (overdamped, so that the
 /// slow tilt of a tilt table stays quasi-static). The vehicle-file option `rigid = true`.
 TruckParameters make_rigid(TruckParameters truck);
 
