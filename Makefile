@@ -46,7 +46,7 @@ paper: build
 	@bash scripts/run-paper-scenarios $(BUILD)
 
 # the rollover study of docs/results.md: the tilt tables of scenarios/rollover/ into
-# results/rollover/ (about 45 min on two cores; ROLLOVER=circle_* for the steady circles)
+# results/rollover/ (1-2 hours on two cores; ROLLOVER=circle_* for the steady circles)
 rollover: build
 	@bash scripts/run-rollover-study $(BUILD) "$(or $(ROLLOVER),tilt_*)"
 
