@@ -26,5 +26,9 @@ int fmu(const std::filesystem::path& scenario, const std::filesystem::path& out,
 int compare(const std::vector<std::filesystem::path>& run_dirs, const std::filesystem::path& out,
             const CommonOptions& options);
 int report(const std::vector<std::filesystem::path>& run_dirs, const CommonOptions& options);
+/// `cargodyn fit-reduced`: a reduced model of the runs' cargo (`modes` per direction for a
+/// liquid) written to `out` (docs/models/reduced_cargo.md).
+int fit_reduced(const std::vector<std::filesystem::path>& run_dirs, const std::filesystem::path& out, int modes,
+                const CommonOptions& options);
 
 }  // namespace cargodyn::app

@@ -79,6 +79,7 @@ const char* model_name(scenario::CargoModelKind kind) {
         case scenario::CargoModelKind::granular: return "granular";
         case scenario::CargoModelKind::liquid: return "liquid";
         case scenario::CargoModelKind::rigid: return "rigid";
+        case scenario::CargoModelKind::reduced: return "reduced";
     }
     return "?";
 }

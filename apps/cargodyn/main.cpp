@@ -1,4 +1,4 @@
-// cargodyn command-line program: check, settle, run, serve, fmu, compare, report.
+// cargodyn command-line program: check, settle, run, serve, fmu, compare, report, fit-reduced.
 #include "commands.hpp"
 #include "provenance.hpp"
 #include "coupled_run.hpp"
@@ -61,7 +61,13 @@ int main(int argc, char** argv) {
     auto* report = cli.add_subcommand("report", "draw the figures of finished runs");
     report->add_option("run_dirs", run_dirs, "run directories")->required();
 
-    for (auto* sub : {check, settle, run, serve, fmu, compare, report}) {
+    int modes = 2;
+    auto* fit = cli.add_subcommand("fit-reduced", "fit a reduced cargo model to particle runs (docs/models/reduced_cargo.md)");
+    fit->add_option("run_dirs", run_dirs, "prescribed-motion runs of one cargo (scenarios/fit/)")->required();
+    fit->add_option("-o,--output", out, "the fitted-model file to write (TOML)")->required();
+    fit->add_option("--modes", modes, "liquid: modes per direction (default 2)")->check(CLI::Range(1, 5));
+
+    for (auto* sub : {check, settle, run, serve, fmu, compare, report, fit}) {
         sub->add_flag("-q,--quiet", common.quiet, "no progress output");
         sub->add_option("-j,--threads", common.threads, "OpenMP threads");
     }
@@ -75,6 +81,7 @@ int main(int argc, char** argv) {
         if (*fmu) return app::fmu(scenario, out, fmi_version, portable, common);
         if (*compare) return app::compare(run_dirs, out, common);
         if (*report) return app::report(run_dirs, common);
+        if (*fit) return app::fit_reduced(run_dirs, out, modes, common);
     } catch (const Error& e) {
         fmt::print(stderr, "cargodyn: error: {}\n", e.what());
         return e.exit_code();

@@ -63,7 +63,9 @@ std::string parameter_list(const ForEach& for_each) {
 std::string liquid_text(const Scenario& scenario) {
     const CargoConfig& c = scenario.cargo;
     const LiquidConfig& l = c.liquid;
-    std::string s = c.model == CargoModelKind::rigid ? "rigid (settled from liquid SPH)" : "liquid (SPH)";
+    std::string s = c.model == CargoModelKind::rigid     ? "rigid (settled from liquid SPH)"
+                    : c.model == CargoModelKind::reduced ? "reduced (settled from liquid SPH)"
+                                                         : "liquid (SPH)";
     s += c.fill_fraction ? fmt::format(", fill fraction {}", *c.fill_fraction)
                          : fmt::format(", mass {} kg", *c.mass);
     s += fmt::format(", spacing {} m, density {} kg/m^3", l.spacing, l.density);
@@ -79,6 +81,11 @@ std::string liquid_text(const Scenario& scenario) {
         sph::for_each_wall_parameter(l.wall, l.wall_parameters, add);
     });
     if (c.checkpoint) s += fmt::format("\n          checkpoint {}", c.checkpoint->string());
+    if (c.model == CargoModelKind::reduced)
+        s += c.reduced.parameters
+                 ? fmt::format("\n          reduced: the fitted modes of {}", c.reduced.parameters->string())
+                 : fmt::format("\n          reduced: {} modes per direction from theory, damping ratio {}",
+                               c.reduced.modes, c.reduced.damping_ratio);
     return s;
 }
 
@@ -94,7 +101,9 @@ std::string cargo_text(const Scenario& scenario) {
     const CargoConfig& c = scenario.cargo;
     if (c.settles_as == CargoModelKind::liquid) return liquid_text(scenario);
     const GranularConfig& g = c.granular;
-    std::string s = c.model == CargoModelKind::rigid ? "rigid (settled from granular)" : "granular";
+    std::string s = c.model == CargoModelKind::rigid     ? "rigid (settled from granular)"
+                    : c.model == CargoModelKind::reduced ? "reduced (settled from granular)"
+                                                         : "granular";
     s += c.fill_fraction ? fmt::format(", fill fraction {}", *c.fill_fraction)
                          : fmt::format(", mass {} kg", *c.mass);
     s += fmt::format(", radius {} m, density {} kg/m^3", g.radius, g.density);
@@ -104,6 +113,14 @@ std::string cargo_text(const Scenario& scenario) {
     s += fmt::format(", e {}, mu {} (wall {}), rolling {}", g.restitution, g.friction,
                      g.wall_friction, g.rolling_friction);
     if (c.checkpoint) s += fmt::format("\n          checkpoint {}", c.checkpoint->string());
+    if (c.model == CargoModelKind::reduced) {
+        const cargo::HeapParameters& h = c.reduced.heap;
+        s += fmt::format("\n          reduced: friction {}, clearance {} / {} m, stop {} Hz, e {}, repose {} deg, "
+                         "shift rate {} deg/s{}",
+                         h.friction, h.clearance_along, h.clearance_across, h.stop_frequency_hz,
+                         h.restitution, h.repose_angle_deg, h.shift_rate_deg_s,
+                         c.reduced.parameters ? " (fitted: " + c.reduced.parameters->string() + ")" : "");
+    }
     return s;
 }
 

@@ -3,6 +3,7 @@
 // Rules between keys (fill fraction or mass, keys of the chosen kind) are checked here too.
 
 #include "cargodyn/scenario/load_scenario.hpp"
+#include "cargodyn/scenario/reduced_tables.hpp"
 
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/scenario/table_reader.hpp"
@@ -265,14 +266,16 @@ CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
     static const std::vector<KindKeys> models = {
         {"granular", {"jitter", "granular"}},
         {"rigid", {"jitter", "granular", "liquid"}},
+        {"reduced", {"jitter", "granular", "liquid", "reduced"}},
         {"liquid", {"liquid"}},
     };
     CargoConfig cargo;
     const std::string model = r.keyword("model", "granular", kinds_of(models));
     check_kind_keys(r, "model", model, models, {"model", "fill_fraction", "mass", "checkpoint"});
-    cargo.model = model == "rigid"    ? CargoModelKind::rigid
-                  : model == "liquid" ? CargoModelKind::liquid
-                                      : CargoModelKind::granular;
+    cargo.model = model == "rigid"     ? CargoModelKind::rigid
+                  : model == "reduced" ? CargoModelKind::reduced
+                  : model == "liquid"  ? CargoModelKind::liquid
+                                       : CargoModelKind::granular;
     cargo.settles_as = cargo.model == CargoModelKind::liquid ? CargoModelKind::liquid : CargoModelKind::granular;
 
     // exactly one of fill fraction and mass sets the amount
@@ -286,10 +289,12 @@ CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
             "> 0 [kg]), found neither");
 
     cargo.checkpoint = r.optional_path("checkpoint");
-    // a rigid cargo is the rigid twin of a settled granular or liquid one: its table says which
-    if (cargo.model == CargoModelKind::rigid && r.has("liquid")) {
+    // a rigid (or reduced) cargo stands for a settled granular or liquid one: its table says which
+    const bool stands_for = cargo.model == CargoModelKind::rigid || cargo.model == CargoModelKind::reduced;
+    if (stands_for && r.has("liquid")) {
         if (r.has("granular"))
-            r.fail("liquid", "one of [cargo.granular] and [cargo.liquid] for model = \"rigid\"", "both");
+            r.fail("liquid", fmt::format("one of [cargo.granular] and [cargo.liquid] for model = \"{}\"", model),
+                   "both");
         cargo.settles_as = CargoModelKind::liquid;
     }
     if (cargo.model == CargoModelKind::liquid || cargo.settles_as == CargoModelKind::liquid) {
@@ -302,6 +307,7 @@ CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
             read_granular(required_table(r, "granular", "particle radius, density and contact law"),
                           smallest_tank_dimension(tank));
     }
+    if (cargo.model == CargoModelKind::reduced) cargo.reduced = read_reduced(r.table("reduced"), cargo);
     r.finish();
     return cargo;
 }

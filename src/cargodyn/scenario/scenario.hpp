@@ -5,6 +5,7 @@
 // else.
 #pragma once
 
+#include "cargodyn/cargo/reduced_parameters.hpp"
 #include "cargodyn/dem/contact_law.hpp"
 #include "cargodyn/sph/kernel.hpp"
 #include "cargodyn/sph/wall_method.hpp"
@@ -86,7 +87,31 @@ struct LiquidConfig {
     bool operator==(const LiquidConfig&) const = default;
 };
 
-enum class CargoModelKind { granular, liquid, rigid };
+enum class CargoModelKind { granular, liquid, rigid, reduced };
+
+/// One compartment's liquid modes of a fitted reduced model (an empty direction: theory's).
+struct FittedCompartment {
+    std::vector<cargo::SloshMode> along;   ///< modes along the tank x axis
+    std::vector<cargo::SloshMode> across;  ///< modes along y
+
+    bool operator==(const FittedCompartment&) const = default;
+};
+
+/// [cargo.reduced]: the equivalent mechanical model of the settled cargo
+/// (docs/models/reduced_cargo.md); a liquid's keys or a granulate's, by what it settles as.
+struct ReducedConfig {
+    int modes = 2;                  ///< liquid: modes per direction from theory
+    double damping_ratio = 0.005;   ///< liquid: the theory's modes' damping ratio [-]
+    /// A fitted model (cargodyn fit-reduced): a liquid's modes by compartment, or a granulate's
+    /// parameters, which replace the table's and the defaults.
+    std::optional<std::filesystem::path> parameters;
+    std::vector<FittedCompartment> fitted;  ///< the fitted file's liquid modes, by compartment
+    /// Granular; friction and restitution default to [cargo.granular]'s wall friction and
+    /// restitution, the repose angle to atan of its friction.
+    cargo::HeapParameters heap;
+
+    bool operator==(const ReducedConfig&) const = default;
+};
 
 struct CargoConfig {
     CargoModelKind model = CargoModelKind::granular;
@@ -96,8 +121,9 @@ struct CargoConfig {
     std::optional<std::filesystem::path> checkpoint;  ///< start from this settled state
     GranularConfig granular;  ///< model granular (or rigid, settled as granular)
     LiquidConfig liquid;      ///< model liquid (or rigid, settled as liquid)
+    ReducedConfig reduced;    ///< model reduced
     /// The particle model whose settled state defines the cargo: the model itself, or for a
-    /// rigid cargo the table given ([cargo.granular] or [cargo.liquid]).
+    /// rigid or reduced cargo the table given ([cargo.granular] or [cargo.liquid]).
     CargoModelKind settles_as = CargoModelKind::granular;
 
     bool operator==(const CargoConfig&) const = default;

@@ -160,11 +160,30 @@ void write_liquid(TomlText& t, const LiquidConfig& l) {
                                  [&](const auto& d, double value) { t.key(d.key, value); });
 }
 
+void write_reduced(TomlText& t, const ReducedConfig& r, bool liquid) {
+    t.table("cargo.reduced");
+    if (liquid) {
+        t.key("modes", r.modes);
+        t.key("damping_ratio", r.damping_ratio);
+    } else {
+        const cargo::HeapParameters& h = r.heap;
+        t.key("friction", h.friction);
+        t.key("clearance_along", h.clearance_along);
+        t.key("clearance_across", h.clearance_across);
+        t.key("stop_frequency_hz", h.stop_frequency_hz);
+        t.key("restitution", h.restitution);
+        t.key("repose_angle_deg", h.repose_angle_deg);
+        t.key("shift_rate_deg_s", h.shift_rate_deg_s);
+    }
+    if (r.parameters) t.key("parameters", *r.parameters);
+}
+
 void write_cargo(TomlText& t, const CargoConfig& c) {
     t.table("cargo");
-    t.key("model", c.model == CargoModelKind::rigid    ? "rigid"
-                   : c.model == CargoModelKind::liquid ? "liquid"
-                                                       : "granular");
+    t.key("model", c.model == CargoModelKind::rigid     ? "rigid"
+                   : c.model == CargoModelKind::reduced ? "reduced"
+                   : c.model == CargoModelKind::liquid  ? "liquid"
+                                                        : "granular");
     if (c.fill_fraction) t.key("fill_fraction", *c.fill_fraction);
     if (c.mass) t.key("mass", *c.mass);
     if (c.checkpoint) t.key("checkpoint", *c.checkpoint);
@@ -175,6 +194,7 @@ void write_cargo(TomlText& t, const CargoConfig& c) {
         t.key("jitter", c.jitter);
         write_granular(t, c.granular);
     }
+    if (c.model == CargoModelKind::reduced) write_reduced(t, c.reduced, c.settles_as == CargoModelKind::liquid);
 }
 
 void write_settling(TomlText& t, const SettlingConfig& s) {

@@ -9,6 +9,7 @@
 #include "cargodyn/geometry/tank_builders.hpp"
 #include "cargodyn/io/checkpoint.hpp"
 #include "cargodyn/io/liquid_checkpoint.hpp"
+#include "cargodyn/setup/reduced_setup.hpp"
 
 #include <fmt/core.h>
 
@@ -341,6 +342,7 @@ SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
 }
 
 std::unique_ptr<cargo::CargoModel> make_cargo_model(const Scenario& s, SettledCargo settled) {
+    if (s.cargo.model == scenario::CargoModelKind::reduced) return make_reduced_model(s, *settled.model);
     if (s.cargo.model != scenario::CargoModelKind::rigid) return std::move(settled.model);
     return std::make_unique<cargo::RigidCargoModel>(settled.model->properties(), *settled.model->tank());
 }

@@ -51,7 +51,8 @@ std::filesystem::path settled_cache_file(const scenario::Scenario& s);
 SettledCargo make_settled_cargo(const scenario::Scenario& s, bool quiet);
 
 /// The scenario's cargo model from its settled state: the settled particles themselves, or for
-/// model = "rigid" their rigid twin (same mass, centre of gravity and inertia). The one place
+/// model = "rigid" their rigid twin (same mass, centre of gravity and inertia), for model =
+/// "reduced" their reduced model (reduced_setup.hpp). The one place
 /// that asks which kind a cargo is.
 std::unique_ptr<cargo::CargoModel> make_cargo_model(const scenario::Scenario& s, SettledCargo settled);
 

@@ -1,0 +1,86 @@
+// cargodyn fit-reduced RUN_DIR... -o FILE: a reduced cargo model fitted to particle runs
+// (setup/reduced_fit.hpp), written as the fitted-model file [cargo.reduced] parameters names,
+// with the fit's residuals and, for a liquid, the fitted modes against the theory's in its head.
+#include "commands.hpp"
+
+#include "cargodyn/core/error.hpp"
+#include "cargodyn/scenario/reduced_tables.hpp"
+#include "cargodyn/setup/reduced_fit.hpp"
+
+#include <fmt/core.h>
+
+#include <fstream>
+#include <numbers>
+#include <unistd.h>
+
+namespace cargodyn::app {
+
+namespace {
+
+/// Write `text` to `file` whole or not at all (a temporary beside it, renamed).
+void write_atomically(const std::filesystem::path& file, const std::string& text) {
+    const auto temporary = std::filesystem::path(file.string() + ".tmp-" + std::to_string(::getpid()));
+    {
+        std::ofstream out(temporary);
+        out << text;
+        if (!out) throw IoError(fmt::format("{}: cannot be written", file.string()));
+    }
+    std::filesystem::rename(temporary, file);
+}
+
+std::string runs_comment(const std::vector<std::filesystem::path>& dirs) {
+    std::string s;
+    for (const auto& d : dirs) s += fmt::format("#   {}\n", d.string());
+    return s;
+}
+
+/// The liquid fit's head: per direction and mode, fitted against theory.
+std::string liquid_comment(const setup::LiquidFit& fit, int modes) {
+    std::string s = fmt::format("# A reduced liquid cargo fitted by cargodyn fit-reduced ({} modes per direction)\n"
+                                "# from the particle runs below; docs/models/reduced_cargo.md.\n",
+                                modes);
+    for (const auto& d : fit.directions) {
+        s += fmt::format("# {}: force residual {:.3f}, moment residual {:.3f}, from\n{}", d.direction,
+                         d.force_residual, d.moment_residual, runs_comment(d.runs));
+        for (std::size_t n = 0; n < d.fitted.size(); ++n) {
+            const auto& f = d.fitted[n];
+            s += fmt::format("#   mode {}: {:.4f} Hz, {:.0f} kg, height {:.3f} m, damping {:.4f}", n + 1,
+                             f.frequency / (2.0 * std::numbers::pi), f.mass, f.height, f.damping_ratio);
+            if (n < d.theory.size()) {
+                const auto& t = d.theory[n];
+                s += fmt::format("; theory {:.4f} Hz, {:.0f} kg, {:.3f} m (ratios {:.4f}, {:.4f})",
+                                 t.frequency / (2.0 * std::numbers::pi), t.mass, t.height, f.frequency / t.frequency,
+                                 f.mass / t.mass);
+            }
+            s += "\n";
+        }
+    }
+    return s + "# The whole tank's modes, shared out by the compartments' masses.\n";
+}
+
+}  // namespace
+
+int fit_reduced(const std::vector<std::filesystem::path>& run_dirs, const std::filesystem::path& out, int modes,
+                const CommonOptions& options) {
+    std::vector<setup::FitRun> runs;
+    for (const auto& d : run_dirs) runs.push_back(setup::read_fit_run(d));
+    const bool liquid = runs.front().scenario.cargo.settles_as == scenario::CargoModelKind::liquid;
+    std::string text;
+    if (liquid) {
+        const setup::LiquidFit fit = setup::fit_liquid(runs, modes);
+        text = scenario::fitted_file_text(liquid_comment(fit, modes), fit.compartments);
+    } else {
+        const setup::GranularFit fit = setup::fit_granular(runs);
+        const std::string comment = fmt::format(
+            "# A reduced granular cargo fitted by cargodyn fit-reduced from the particle runs below\n"
+            "# (docs/models/reduced_granular.md): wrench residual {:.4f} of the weight with the defaults,\n"
+            "# {:.4f} fitted ({} evaluations).\n{}",
+            fit.residual_before, fit.residual_after, fit.evaluations, runs_comment(run_dirs));
+        text = scenario::fitted_file_text(comment, fit.parameters);
+    }
+    write_atomically(out, text);
+    if (!options.quiet) fmt::print("{}fitted model in {}\n", text, out.string());
+    return 0;
+}
+
+}  // namespace cargodyn::app
