@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test bench validate validation-table paper rollover clean
+.PHONY: all deps configure build demo test bench validate validation-table paper rollover reduced clean
 
 all: build
 
@@ -49,6 +49,11 @@ paper: build
 # results/rollover/ (1-2 hours on two cores; ROLLOVER=circle_* for the steady circles)
 rollover: build
 	@bash scripts/run-rollover-study $(BUILD) "$(or $(ROLLOVER),tilt_*)"
+
+# The reduced cargo models against the particle runs (docs/results.md, issue 15); REFIT=1 also
+# reruns the fit runs of scenarios/fit/ and refits models/reduced/
+reduced: build
+	@bash scripts/run-reduced-comparison $(BUILD) $(if $(REFIT),--refit)
 
 clean:
 	@rm -rf $(BUILD)

@@ -58,6 +58,8 @@ def cargo_of(run_dir):
         c = json.load(f)
     if c.get("cargo_model") == "rigid":
         return "rigid twin"
+    if c.get("cargo_model") == "reduced":
+        return "reduced model"
     return "%s (%d particles)" % (c.get("cargo_model", "?"), c.get("particles", 0))
 
 

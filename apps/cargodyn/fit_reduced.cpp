@@ -42,13 +42,15 @@ std::string liquid_comment(const setup::LiquidFit& fit, int modes) {
     for (const auto& d : fit.directions) {
         s += fmt::format("# {}: force residual {:.3f}, moment residual {:.3f}, from\n{}", d.direction,
                          d.force_residual, d.moment_residual, runs_comment(d.runs));
+        if (!d.note.empty()) s += "#   " + d.note + "fitted with fewer\n";
         for (std::size_t n = 0; n < d.fitted.size(); ++n) {
             const auto& f = d.fitted[n];
             s += fmt::format("#   mode {}: {:.4f} Hz, {:.0f} kg, height {:.3f} m, damping {:.4f}", n + 1,
                              f.frequency / (2.0 * std::numbers::pi), f.mass, f.height, f.damping_ratio);
             if (n < d.theory.size()) {
                 const auto& t = d.theory[n];
-                s += fmt::format("; theory {:.4f} Hz, {:.0f} kg, {:.3f} m (ratios {:.4f}, {:.4f})",
+                s += fmt::format("; theory{} {:.4f} Hz, {:.0f} kg, {:.3f} m (ratios {:.4f}, {:.4f})",
+                                 d.theory_extrapolated ? " (extrapolated beyond the Ritz table)" : "",
                                  t.frequency / (2.0 * std::numbers::pi), t.mass, t.height, f.frequency / t.frequency,
                                  f.mass / t.mass);
             }

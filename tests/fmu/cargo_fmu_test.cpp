@@ -91,6 +91,36 @@ TEST_P(FmuTest, TruckRunThroughTheFmuEqualsTheInProcessRunBitForBit) {
     EXPECT_NE(read_file(through / "cosim.json").find("\"transport\": \"fmu\""), std::string::npos);
 }
 
+// The reduced cargo (docs/models/reduced_cargo.md) as a real-time FMU: the same model inside it as
+// in process, so the truck's run through it is the in-process run bit for bit; and its bed moves
+// (the braking leans the apparent gravity past the repose), so the exchanged wrench is not zero.
+TEST_P(FmuTest, AReducedCargoRunsThroughTheFmuAsInProcess) {
+    const auto in_process = dir_ / "reduced_in_process";
+    const auto r1 = run_cli("run -q " + scenario("reduced_coupled", "reduced").string() + " -o " + in_process.string());
+    ASSERT_EQ(r1.exit_code, 0) << r1.output;
+    const auto fmu = build_fmu(scenario("reduced", "reduced"), "reduced");
+    const auto through = dir_ / "reduced_through_fmu";
+    const auto r2 = run_cli("run -q " +
+                            scenario("reduced_coupled", "reduced", "transport = \"fmu\"\nfmu = \"reduced.fmu\"").string() +
+                            " -o " + through.string());
+    ASSERT_EQ(r2.exit_code, 0) << r2.output;
+    EXPECT_EQ(read_file(through / "cargo_wrench.csv"), read_file(in_process / "cargo_wrench.csv"));
+    EXPECT_EQ(read_file(through / "timeseries.csv"), read_file(in_process / "timeseries.csv"));
+    const std::string wrench = read_file(in_process / "cargo_wrench.csv");
+    EXPECT_NE(read_file(in_process / "cosim.json").find("\"cargo_model\": \"reduced\""), std::string::npos);
+    // the applied torque about y (cargo less twin) of the last interval: the shifted bed's moment
+    const auto last = wrench.substr(wrench.rfind('\n', wrench.size() - 2) + 1);
+    std::vector<double> cells;
+    for (std::size_t at = 0; at < last.size();) {
+        const auto comma = last.find(',', at);
+        cells.push_back(std::stod(last.substr(at, comma - at)));
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+    }
+    ASSERT_GT(cells.size(), 17u);
+    EXPECT_GT(std::abs(cells[17]), 1.0) << "the reduced bed did not move: " << last;
+}
+
 TEST_P(FmuTest, DrivenWithABrakingRunsTankMotionTheFmuGivesItsCargoWrenchBitForBit) {
     const auto file = scenario("braking");
     const auto fmu = build_fmu(file, "cargo");  // settles, and caches the settled state

@@ -46,15 +46,6 @@ double stop_acceleration(double s, double u, double d, double omega, double zeta
     return a * beyond < 0.0 ? a : 0.0;
 }
 
-/// The surface slope moved towards the repose limit of apparent tilt `tilt`, at most `rate` h.
-double relax_slope(double slope, double tilt, double repose, double rate, double h, double limit) {
-    double target = slope;
-    if (slope < tilt - repose) target = tilt - repose;
-    if (slope > tilt + repose) target = tilt + repose;
-    target = std::clamp(target, -limit, limit);
-    return slope + std::clamp(target - slope, -rate * h, rate * h);
-}
-
 }  // namespace
 
 Vec3 heap_shift(const HeapCompartment& c, double along, double across) {
@@ -83,67 +74,111 @@ double max_heap_slope(const HeapCompartment& c, bool along) {
     return std::atan(2.0 * std::min(c.depth, c.height - c.depth) / span);
 }
 
-ReducedGranularModel::ReducedGranularModel(const CargoProperties& twin,
-                                           std::vector<HeapCompartment> compartments,
+namespace {
+
+/// Linear interpolation of `y` at `x` in the increasing table `xs` (clamped at its ends).
+double interpolate_in(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+    if (x <= xs.front()) return ys.front();
+    if (x >= xs.back()) return ys.back();
+    const std::size_t k = std::upper_bound(xs.begin(), xs.end(), x) - xs.begin();
+    const double w = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
+    return (1.0 - w) * ys[k - 1] + w * ys[k];
+}
+
+}  // namespace
+
+double ReducedGranularModel::ShiftTable::slope_of(double s) const { return interpolate_in(shift, slope, s); }
+double ReducedGranularModel::ShiftTable::rise_of(double s) const { return interpolate_in(shift, rise, s); }
+
+ReducedGranularModel::ReducedGranularModel(const CargoProperties& twin, std::vector<HeapCompartment> compartments,
                                            const HeapParameters& p, geometry::TriangleMesh tank,
                                            Vec3 gravity_world)
     : ReducedCargoModel(twin, std::move(tank), std::min(1e-3, 1.0 / p.stop_frequency_hz / 20.0),
                         gravity_world),
       compartments_(std::move(compartments)), parameters_(p), beds_(compartments_.size()),
-      stop_omega_(2.0 * std::numbers::pi * p.stop_frequency_hz),
-      repose_(p.repose_angle_deg * std::numbers::pi / 180.0),
-      shift_rate_(p.shift_rate_deg_s * std::numbers::pi / 180.0) {
+      stop_omega_(2.0 * std::numbers::pi * p.stop_frequency_hz), stop_zeta_(damping_for(p.restitution)),
+      repose_along_(p.repose_angle_along_deg * std::numbers::pi / 180.0),
+      repose_across_(p.repose_angle_across_deg * std::numbers::pi / 180.0) {
     if (!(p.friction >= 0.0) || !(p.clearance_along >= 0.0) || !(p.clearance_across >= 0.0) ||
         !(p.stop_frequency_hz > 0.0) || !(p.restitution >= 0.0 && p.restitution <= 1.0) ||
-        !(p.repose_angle_deg >= 0.0 && p.repose_angle_deg < 90.0) || !(p.shift_rate_deg_s >= 0.0))
-        throw SimulationError("reduced granular: a parameter is out of range (friction, clearances, "
-                              "shift rate >= 0, stop frequency > 0, restitution in [0, 1], repose "
-                              "angle in [0, 90) deg)");
-    for (const HeapCompartment& c : compartments_)
+        !(p.repose_angle_along_deg >= 0.0 && p.repose_angle_along_deg < 90.0) ||
+        !(p.repose_angle_across_deg >= 0.0 && p.repose_angle_across_deg < 90.0) || !(p.flowing_fraction >= 0.0 && p.flowing_fraction <= 1.0))
+        throw SimulationError("reduced granular: a parameter is out of range (friction, clearances >= 0, "
+                              "stop frequency > 0, restitution and flowing fraction in [0, 1], repose "
+                              "angles in [0, 90) deg)");
+    for (const HeapCompartment& c : compartments_) {
         if (!(c.depth > 0.0) || !(c.depth < c.height) || !(c.length > 0.0) || !(c.width > 0.0))
             throw SimulationError(fmt::format(
                 "reduced granular: a compartment's bed is {} m deep in a section {} m high and "
                 "{} m long; expected 0 < depth < height",
                 c.depth, c.height, c.length));
+        std::pair<ShiftTable, ShiftTable> t;
+        for (bool along : {true, false}) {
+            ShiftTable& table = along ? t.first : t.second;
+            const double limit = max_heap_slope(c, along);
+            constexpr int n = 400;
+            for (int k = 0; k <= n; ++k) {
+                const double b = limit * (2.0 * k / n - 1.0);
+                const Vec3 d = along ? heap_shift(c, b, 0.0) : heap_shift(c, 0.0, b);
+                table.slope.push_back(b);
+                table.shift.push_back(along ? d.x() : d.y());
+                table.rise.push_back(d.z());
+            }
+        }
+        tables_.push_back(std::move(t));
+    }
 }
 
 Vec3 ReducedGranularModel::displacement(std::size_t k) const {
     const Bed& b = beds_[k];
-    return Vec3(b.sx, b.sy, 0.0) + heap_shift(compartments_[k], b.along, b.across);
+    const auto& [along, across] = tables_[k];
+    return Vec3(b.x.slide + b.x.heap, b.y.slide + b.y.heap, along.rise_of(b.x.heap) + across.rise_of(b.y.heap));
+}
+
+namespace {
+
+/// Coulomb's friction over a sub-step, implicitly: the trial velocity `v + h drive`, brought to
+/// rest if the friction impulse `h limit` can hold it, else reduced by that impulse.
+double coulomb(double v, double drive, double limit, double h) {
+    const double trial = v + h * drive;
+    if (std::abs(trial) <= h * limit) return 0.0;
+    return trial - std::copysign(h * limit, trial);
+}
+
+}  // namespace
+
+void ReducedGranularModel::step_axis(Axis& a, const ShiftTable& table, double drive, double normal,
+                                     double clearance, double repose, double h) const {
+    const double slide0 = a.slide_velocity, heap0 = a.heap_velocity;
+    // the slide: the whole bed on the floor, its stop beyond the clearance
+    const double stop = stop_acceleration(a.slide, a.slide_velocity, clearance, stop_omega_, stop_zeta_);
+    a.slide_velocity = coulomb(a.slide_velocity, drive + stop, parameters_.friction * normal, h);
+    a.slide += h * a.slide_velocity;
+    // the heap: the surface layer on the incline its tilt makes with the apparent horizontal
+    const double excess = std::atan2(drive, normal) - table.slope_of(a.heap);
+    const double gravity = std::hypot(drive, normal) * parameters_.flowing_fraction;
+    a.heap_velocity = coulomb(a.heap_velocity, gravity * std::sin(excess),
+                              gravity * std::tan(repose) * std::max(0.0, std::cos(excess)), h);
+    a.heap += h * a.heap_velocity;
+    if (std::abs(a.heap) >= table.max_shift()) {  // the surface reaches the floor or the roof
+        a.heap = std::copysign(table.max_shift(), a.heap);
+        a.heap_velocity = 0.0;
+    }
+    a.slide_acceleration = (a.slide_velocity - slide0) / h;
+    a.heap_acceleration = (a.heap_velocity - heap0) / h;
 }
 
 void ReducedGranularModel::step(double h, const FrameLoads& /*begin*/, const FrameLoads& end) {
     // the end's loads throughout: the friction and the stop are implicit in the velocity
-    const HeapParameters& p = parameters_;
-    const double zeta = damping_for(p.restitution);
     const Vec3& w = end.angular_velocity_tank;
     for (std::size_t k = 0; k < beds_.size(); ++k) {
         Bed& b = beds_[k];
-        const HeapCompartment& c = compartments_[k];
-        const Vec3 f = specific_force(end, c.centre + displacement(k));
-        const Vec3 coriolis = -2.0 * w.cross(Vec3(b.ux, b.uy, 0.0));
-        // the slide: the bed's trial velocity, then Coulomb's friction impulse, at most to rest
-        const double drive_x = f.x() + coriolis.x() +
-                               stop_acceleration(b.sx, b.ux, p.clearance_along, stop_omega_, zeta);
-        const double drive_y = f.y() + coriolis.y() +
-                               stop_acceleration(b.sy, b.uy, p.clearance_across, stop_omega_, zeta);
-        double ux = b.ux + h * drive_x, uy = b.uy + h * drive_y;
-        const double speed = std::hypot(ux, uy);
-        const double limit = h * p.friction * std::max(0.0, -f.z());
-        if (speed <= limit) {
-            ux = uy = 0.0;
-        } else {
-            ux -= limit * ux / speed, uy -= limit * uy / speed;
-        }
-        b.ax = (ux - b.ux) / h, b.ay = (uy - b.uy) / h;
-        b.ux = ux, b.uy = uy;
-        b.sx += h * ux, b.sy += h * uy;
-        // the heap: the surface follows the apparent gravity where it leans past the repose
-        const double up = std::max(1e-9, -f.z());
-        b.along = relax_slope(b.along, std::atan2(f.x(), up), repose_, shift_rate_, h,
-                              max_heap_slope(c, true));
-        b.across = relax_slope(b.across, std::atan2(f.y(), up), repose_, shift_rate_, h,
-                               max_heap_slope(c, false));
+        const Vec3 f = specific_force(end, compartments_[k].centre + displacement(k));
+        const Vec3 v(b.x.slide_velocity + b.x.heap_velocity, b.y.slide_velocity + b.y.heap_velocity, 0.0);
+        const Vec3 drive = f - 2.0 * w.cross(v);
+        const double normal = std::max(1e-9, -drive.z());
+        step_axis(b.x, tables_[k].first, drive.x(), normal, parameters_.clearance_along, repose_along_, h);
+        step_axis(b.y, tables_[k].second, drive.y(), normal, parameters_.clearance_across, repose_across_, h);
     }
 }
 
@@ -154,13 +189,16 @@ Wrench ReducedGranularModel::extra_wrench(const FrameLoads& loads) const {
         const Bed& b = beds_[k];
         const HeapCompartment& c = compartments_[k];
         const Vec3 at = c.centre + displacement(k);
-        // the bed's force on the tank, m (f(r) - a_rel - 2 Omega x v_rel), less the twin's;
-        // the heap's own shift is slow and its acceleration left out
-        const Vec3 force = c.mass * (specific_force(loads, at) - Vec3(b.ax, b.ay, 0.0) -
-                                     2.0 * w.cross(Vec3(b.ux, b.uy, 0.0)));
+        const Vec3 v(b.x.slide_velocity + b.x.heap_velocity, b.y.slide_velocity + b.y.heap_velocity, 0.0);
+        // the bed's force on the tank, m (f(r) - a_rel - 2 Omega x v_rel), less the twin's; the
+        // heap's flow is in its surface layer, and its inertia acts there
+        const Vec3 weight = c.mass * (specific_force(loads, at) - 2.0 * w.cross(v));
+        const Vec3 slide = -c.mass * Vec3(b.x.slide_acceleration, b.y.slide_acceleration, 0.0);
+        const Vec3 flow = -c.mass * Vec3(b.x.heap_acceleration, b.y.heap_acceleration, 0.0);
+        const Vec3 surface = at + Vec3(0.0, 0.0, c.surface_height);
         const Vec3 twin = c.mass * specific_force(loads, c.centre);
-        extra.force += force - twin;
-        extra.torque += at.cross(force) - c.centre.cross(twin);
+        extra.force += weight + slide + flow - twin;
+        extra.torque += at.cross(weight + slide) + surface.cross(flow) - c.centre.cross(twin);
     }
     return extra;
 }
@@ -173,17 +211,20 @@ Vec3 ReducedGranularModel::moment_of_displacement() const {
 
 double ReducedGranularModel::kinetic_energy() const {
     double e = 0.0;
-    for (std::size_t k = 0; k < beds_.size(); ++k)
-        e += 0.5 * compartments_[k].mass * (beds_[k].ux * beds_[k].ux + beds_[k].uy * beds_[k].uy);
+    for (std::size_t k = 0; k < beds_.size(); ++k) {
+        const double vx = beds_[k].x.slide_velocity + beds_[k].x.heap_velocity;
+        const double vy = beds_[k].y.slide_velocity + beds_[k].y.heap_velocity;
+        e += 0.5 * compartments_[k].mass * (vx * vx + vy * vy);
+    }
     return e;
 }
 
 std::pair<double, double> ReducedGranularModel::slopes(std::size_t k) const {
-    return {beds_[k].along, beds_[k].across};
+    return {tables_[k].first.slope_of(beds_[k].x.heap), tables_[k].second.slope_of(beds_[k].y.heap)};
 }
 
 std::pair<double, double> ReducedGranularModel::slide(std::size_t k) const {
-    return {beds_[k].sx, beds_[k].sy};
+    return {beds_[k].x.slide, beds_[k].y.slide};
 }
 
 std::vector<CargoColumn> ReducedGranularModel::columns() const {
@@ -201,24 +242,27 @@ std::vector<CargoColumn> ReducedGranularModel::columns() const {
 void ReducedGranularModel::sample(std::vector<double>& row) const {
     for (std::size_t k = 0; k < beds_.size(); ++k) {
         const Vec3 d = displacement(k);
-        row.push_back(d.x());
-        row.push_back(d.y());
-        row.push_back(beds_[k].along * 180.0 / std::numbers::pi);
-        row.push_back(beds_[k].across * 180.0 / std::numbers::pi);
+        const auto [along, across] = slopes(k);
+        row.insert(row.end(), {d.x(), d.y(), along * 180.0 / std::numbers::pi, across * 180.0 / std::numbers::pi});
     }
 }
 
 std::vector<double> ReducedGranularModel::element_state() const {
     std::vector<double> s;
-    for (const Bed& b : beds_) s.insert(s.end(), {b.sx, b.sy, b.ux, b.uy, b.ax, b.ay, b.along, b.across});
+    for (const Bed& b : beds_)
+        for (const Axis* a : {&b.x, &b.y})
+            s.insert(s.end(), {a->slide, a->slide_velocity, a->heap, a->heap_velocity, a->slide_acceleration,
+                               a->heap_acceleration});
     return s;
 }
 
 void ReducedGranularModel::set_element_state(std::span<const double> s) {
-    for (std::size_t k = 0; k < beds_.size(); ++k) {
-        const double* v = s.data() + 8 * k;
-        beds_[k] = {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]};
-    }
+    std::size_t i = 0;
+    for (Bed& b : beds_)
+        for (Axis* a : {&b.x, &b.y}) {
+            *a = {s[i], s[i + 1], s[i + 2], s[i + 3], s[i + 4], s[i + 5]};
+            i += 6;
+        }
 }
 
 std::unique_ptr<CargoModel> ReducedGranularModel::clone() const {
@@ -232,16 +276,19 @@ std::string ReducedGranularModel::label() const {
 
 void ReducedGranularModel::add_model_summary(io::JsonValue& reduced) const {
     const HeapParameters& p = parameters_;
-    const double deg = 180.0 / std::numbers::pi;
     reduced["friction"] = p.friction;
     reduced["clearance_along_m"] = p.clearance_along;
     reduced["clearance_across_m"] = p.clearance_across;
     reduced["stop_frequency_hz"] = p.stop_frequency_hz;
     reduced["restitution"] = p.restitution;
-    reduced["repose_angle_deg"] = p.repose_angle_deg;
-    reduced["shift_rate_deg_s"] = p.shift_rate_deg_s;
+    reduced["repose_angle_along_deg"] = p.repose_angle_along_deg;
+    reduced["repose_angle_across_deg"] = p.repose_angle_across_deg;
+    reduced["flowing_fraction"] = p.flowing_fraction;
     io::JsonValue final_slopes = io::JsonValue::array();
-    for (const Bed& b : beds_) final_slopes.push_back(io::JsonValue::array({b.along * deg, b.across * deg}));
+    for (std::size_t k = 0; k < beds_.size(); ++k) {
+        const auto [along, across] = slopes(k);
+        final_slopes.push_back(io::JsonValue::array({along * 180.0 / std::numbers::pi, across * 180.0 / std::numbers::pi}));
+    }
     reduced["final_surface_slopes_deg"] = std::move(final_slopes);
 }
 

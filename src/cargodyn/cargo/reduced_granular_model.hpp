@@ -1,18 +1,23 @@
-// The granular bed as a reduced model (docs/models/reduced_granular.md): per compartment, the
-// settled bed's rigid twin plus two motions of its centre of gravity. (1) The bed slides on the
-// floor as a rigid heap with Coulomb friction, within a clearance to the end walls or baffles
-// and the side walls, where a stop (a spring-dashpot of a stated frequency and restitution) takes
-// it. (2) The heap's free surface tilts when the apparent gravity leans beyond the angle of
-// repose from the surface's normal, at a stated rate, towards the repose limit; inside the limit
-// it stays as it is, so a bed shifted by a turn stays shifted (the hysteresis of
-// docs/results.md's lane change). Parameters from the scenario ([cargo.reduced]) or fitted from
-// DEM runs (cargodyn fit-reduced).
+// The granular bed as a reduced model (docs/models/reduced_cargo.md, section "Granular"): per
+// compartment, the settled bed's rigid twin plus two motions of its centre of gravity, each with
+// its own inertia, so that the wall force lags a sudden push and overshoots when the motion stops,
+// as a bed's does.
+//  (1) The bed slides on the floor as a rigid heap with Coulomb friction, within a clearance to
+//      the end walls or baffles and the side walls, where a stop (a spring-dashpot of a stated
+//      frequency and restitution) takes it.
+//  (2) The heap flows: where the apparent gravity leans past the angle of repose from the normal
+//      of the free surface, the surface layer slides down it like a block on an incline, and the
+//      bed's centre moves with the surface's tilt (the tilted section's centroid). Inside the
+//      repose it stays where it is, so a bed shifted by a turn stays shifted (the hysteresis of
+//      docs/results.md's lane change).
+// Parameters from the scenario ([cargo.reduced]) or fitted to DEM runs (cargodyn fit-reduced).
 #pragma once
 
 #include "cargodyn/cargo/reduced_cargo_model.hpp"
 #include "cargodyn/cargo/reduced_parameters.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cargodyn::cargo {
@@ -29,6 +34,9 @@ struct HeapCompartment {
     double width = 1.0;          ///< box: interior width (y); circle: the diameter [m]
     double height = 1.0;         ///< box: interior height; circle: the diameter [m]
     double depth = 0.5;          ///< the settled bed's depth [m]
+    /// The free surface's height above the settled centre [m]: where the flowing layer is, and
+    /// so where the inertia of the heap's flow acts on the tank (box: depth / 2).
+    double surface_height = 0.25;
 
     bool operator==(const HeapCompartment&) const = default;
 };
@@ -41,7 +49,7 @@ struct HeapCompartment {
 Vec3 heap_shift(const HeapCompartment& c, double slope_along, double slope_across);
 
 /// The steepest surface tilt a compartment's bed can take before its surface reaches the floor
-/// or the roof at an end wall (box: tan b = 2 min(h, H - h) / L); a circle's is pi/2 across.
+/// or the roof at an end wall (box: tan b = 2 min(h, H - h) / L); a circle's across is 1.2 rad.
 double max_heap_slope(const HeapCompartment& c, bool along);
 
 class ReducedGranularModel final : public ReducedCargoModel {
@@ -63,14 +71,30 @@ public:
     std::pair<double, double> slide(std::size_t k) const;
 
 private:
-    struct Bed {
-        double sx = 0.0, sy = 0.0;          ///< slide [m]
-        double ux = 0.0, uy = 0.0;          ///< slide velocity [m/s]
-        double ax = 0.0, ay = 0.0;          ///< slide acceleration over the last sub-step [m/s^2]
-        double along = 0.0, across = 0.0;   ///< surface slopes [rad]
+    /// The heap's shift along one axis against its surface slope, tabulated from heap_shift
+    /// (monotone), for the slope of a shift and the rise of the centre with it.
+    struct ShiftTable {
+        std::vector<double> slope, shift, rise;  ///< [rad], [m], [m]
+        double slope_of(double s) const;
+        double rise_of(double s) const;
+        double max_shift() const { return shift.back(); }
     };
-    /// The bed's displacement from its settled centre: slide and heap shift [m, tank axes].
+    /// One axis of one bed: the slide on the floor and the heap's flow.
+    struct Axis {
+        double slide = 0.0, slide_velocity = 0.0;  ///< [m], [m/s]
+        double heap = 0.0, heap_velocity = 0.0;    ///< the heap's shift of the centre [m], [m/s]
+        double slide_acceleration = 0.0;           ///< over the last sub-step [m/s^2]
+        double heap_acceleration = 0.0;            ///< of the centre by the heap's flow [m/s^2]
+    };
+    struct Bed {
+        Axis x, y;
+    };
+    /// The bed's displacement from its settled centre: slide and heap [m, tank axes].
     Vec3 displacement(std::size_t k) const;
+    /// Advance one axis by h under the specific force's component `drive` along it and `normal`
+    /// (the floor's, > 0) [m/s^2].
+    void step_axis(Axis& a, const ShiftTable& table, double drive, double normal, double clearance,
+                   double repose, double h) const;
 
     void step(double h, const FrameLoads& begin, const FrameLoads& end) override;
     Wrench extra_wrench(const FrameLoads& loads) const override;
@@ -82,9 +106,11 @@ private:
     std::vector<HeapCompartment> compartments_;
     HeapParameters parameters_;
     std::vector<Bed> beds_;
-    double stop_omega_;  ///< [rad/s]
-    double repose_;      ///< [rad]
-    double shift_rate_;  ///< [rad/s]
+    std::vector<std::pair<ShiftTable, ShiftTable>> tables_;  ///< along, across, per compartment
+    double stop_omega_;       ///< [rad/s]
+    double stop_zeta_;        ///< the stop's damping ratio, from the restitution [-]
+    double repose_along_;     ///< [rad]
+    double repose_across_;    ///< [rad]
 };
 
 }  // namespace cargodyn::cargo

@@ -24,9 +24,15 @@ struct HeapParameters {
     double clearance_across = 0.0;    ///< the same across (y) [m]
     double stop_frequency_hz = 20.0;  ///< natural frequency of the bed on a stop [Hz]
     double restitution = 0.5;         ///< of the bed against a stop [-]
-    double repose_angle_deg = 26.565; ///< largest slope of the surface against the apparent
-                                      ///< horizontal [deg] (atan 0.5)
-    double shift_rate_deg_s = 20.0;   ///< how fast the surface tilts past the repose [deg/s]
+    /// The angle of repose: the steepest the free surface stands against the apparent horizontal
+    /// before it flows, along x and across [deg] (atan 0.5). Fitted apart: a bed flows along a
+    /// long tank and across a narrow one at different effective angles.
+    double repose_angle_along_deg = 26.565;
+    double repose_angle_across_deg = 26.565;
+    /// The share of the bed that flows when the surface stands past the repose [-], in [0, 1]:
+    /// the surface layer slides like a block on an incline, g (sin d - tan(repose) cos d) with d
+    /// the excess tilt, and the bed's centre accelerates at this share of that.
+    double flowing_fraction = 0.5;
 
     bool operator==(const HeapParameters&) const = default;
 };

@@ -40,7 +40,7 @@ constexpr std::array<double, 7> mass_fractions{0.836, 0.750, 0.661, 0.569, 0.473
 
 double interpolate_table(const std::array<double, 7>& values, double ratio) {
     const double position = (ratio - depth_ratios[0]) / 0.1;
-    const int k = std::min(5, static_cast<int>(position));
+    const int k = std::clamp(static_cast<int>(std::floor(position)), 0, 5);
     const double w = position - k;
     return (1.0 - w) * values[k] + w * values[k + 1];
 }
@@ -58,14 +58,15 @@ double circular_fill_depth(double radius, double fill) {
     return radius * (1.0 - std::cos(0.5 * phi));
 }
 
-SloshMode circular_cylinder_transverse_mode(double radius, double depth, double mass, double g) {
+SloshMode circular_cylinder_transverse_mode(double radius, double depth, double mass, double g,
+                                            bool extrapolate) {
     const double ratio = depth / (2.0 * radius);
-    if (ratio < depth_ratios.front() - 1e-9 || ratio > depth_ratios.back() + 1e-9)
+    if (!extrapolate && (ratio < depth_ratios.front() - 1e-9 || ratio > depth_ratios.back() + 1e-9))
         throw ScenarioError(fmt::format(
             "reduced liquid: the cylinder's transverse mode is tabulated for fill depths h/D = 0.2 ... "
             "0.8, this compartment's is {:.3f}; fit the model from a particle run (cargodyn fit-reduced)",
             ratio));
-    const double r = std::clamp(ratio, depth_ratios.front(), depth_ratios.back());
+    const double r = extrapolate ? std::clamp(ratio, 0.05, 0.95) : std::clamp(ratio, depth_ratios.front(), depth_ratios.back());
     SloshMode m;
     m.frequency = std::sqrt(interpolate_table(frequency_parameters, r) * g / radius);
     m.mass = interpolate_table(mass_fractions, r) * mass;

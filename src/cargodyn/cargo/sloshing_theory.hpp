@@ -30,8 +30,10 @@ std::vector<SloshMode> rectangular_tank_modes(double length, double depth, doubl
 /// (linearly in h/D) in the Ritz values at h/D = 0.2 ... 0.8 (Budiansky 1960, McIver 1989).
 /// The mode is the pendulum hinged on the tank axis, of length g / w_1^2, written as the
 /// spring-mass at its bob: h_1 = (axis height above the liquid's centre) - g / w_1^2.
-/// Throws ScenarioError outside h/D in [0.2, 0.8], where the table gives nothing.
-SloshMode circular_cylinder_transverse_mode(double radius, double depth, double mass, double g);
+/// Throws ScenarioError outside h/D in [0.2, 0.8], where the table gives nothing, unless
+/// `extrapolate` (a fit's starting guess only): then the table's end segments go on linearly.
+SloshMode circular_cylinder_transverse_mode(double radius, double depth, double mass, double g,
+                                            bool extrapolate = false);
 
 /// The first `modes` longitudinal modes of a horizontal circular cylinder compartment of
 /// `length` [m] along its axis, filled to `depth`: an approximation, the rectangular tank's modes

@@ -48,6 +48,10 @@ scenario::Scenario resource_scenario(const scenario::Scenario& s, const fs::path
         fs::copy_file(s.tank.mesh, resources / "tank.stl");
         r.tank.mesh = resources / "tank.stl";
     }
+    if (s.cargo.reduced.parameters) {  // a fitted reduced model travels with the FMU
+        fs::copy_file(*s.cargo.reduced.parameters, resources / "reduced.toml");
+        r.cargo.reduced.parameters = resources / "reduced.toml";
+    }
     r.motion.reset();
     r.vehicle.reset();
     r.has_vehicle = false;

@@ -115,10 +115,10 @@ std::string cargo_text(const Scenario& scenario) {
     if (c.checkpoint) s += fmt::format("\n          checkpoint {}", c.checkpoint->string());
     if (c.model == CargoModelKind::reduced) {
         const cargo::HeapParameters& h = c.reduced.heap;
-        s += fmt::format("\n          reduced: friction {}, clearance {} / {} m, stop {} Hz, e {}, repose {} deg, "
-                         "shift rate {} deg/s{}",
+        s += fmt::format("\n          reduced: friction {}, clearance {} / {} m, stop {} Hz, e {}, repose {} / {} deg, "
+                         "flowing fraction {}{}",
                          h.friction, h.clearance_along, h.clearance_across, h.stop_frequency_hz,
-                         h.restitution, h.repose_angle_deg, h.shift_rate_deg_s,
+                         h.restitution, h.repose_angle_along_deg, h.repose_angle_across_deg, h.flowing_fraction,
                          c.reduced.parameters ? " (fitted: " + c.reduced.parameters->string() + ")" : "");
     }
     return s;

@@ -17,8 +17,8 @@ constexpr double two_pi = 2.0 * std::numbers::pi;
 const std::vector<std::string> liquid_keys = {"modes", "damping_ratio"};
 const std::vector<std::string> granular_keys = {"friction",           "clearance_along",
                                                 "clearance_across",   "stop_frequency_hz",
-                                                "restitution",        "repose_angle_deg",
-                                                "shift_rate_deg_s"};
+                                                "restitution",        "repose_angle_along_deg",
+                                                "repose_angle_across_deg", "flowing_fraction"};
 
 /// The granular parameters present in `r`, over the values `heap` has.
 void read_heap(TableReader& r, cargo::HeapParameters& heap) {
@@ -27,8 +27,10 @@ void read_heap(TableReader& r, cargo::HeapParameters& heap) {
     heap.clearance_across = r.number("clearance_across", heap.clearance_across, Range::non_negative("m"));
     heap.stop_frequency_hz = r.number("stop_frequency_hz", heap.stop_frequency_hz, Range::positive("Hz"));
     heap.restitution = r.number("restitution", heap.restitution, Range::closed(0.0, 1.0));
-    heap.repose_angle_deg = r.number("repose_angle_deg", heap.repose_angle_deg, {0.0, 90.0, false, true, "deg"});
-    heap.shift_rate_deg_s = r.number("shift_rate_deg_s", heap.shift_rate_deg_s, Range::non_negative("deg/s"));
+    const Range angle{0.0, 90.0, false, true, "deg"};
+    heap.repose_angle_along_deg = r.number("repose_angle_along_deg", heap.repose_angle_along_deg, angle);
+    heap.repose_angle_across_deg = r.number("repose_angle_across_deg", heap.repose_angle_across_deg, angle);
+    heap.flowing_fraction = r.number("flowing_fraction", heap.flowing_fraction, Range::closed(0.0, 1.0));
 }
 
 /// Reject the other cargo's keys, naming what this one takes.
@@ -93,7 +95,8 @@ ReducedConfig read_reduced(std::optional<TableReader> table, const CargoConfig& 
     if (!liquid) {
         config.heap.friction = cargo.granular.wall_friction;
         config.heap.restitution = cargo.granular.restitution;
-        config.heap.repose_angle_deg = std::atan(cargo.granular.friction) / degree;
+        config.heap.repose_angle_along_deg = config.heap.repose_angle_across_deg =
+            std::atan(cargo.granular.friction) / degree;
     }
     if (!table) return config;
     TableReader& r = *table;
@@ -139,9 +142,9 @@ std::string fitted_file_text(const std::string& comment, const cargo::HeapParame
     return comment + fmt::format(
                          "kind = \"granular\"\nfriction = {}\nclearance_along = {}      # [m]\n"
                          "clearance_across = {}     # [m]\nstop_frequency_hz = {}\nrestitution = {}\n"
-                         "repose_angle_deg = {}\nshift_rate_deg_s = {}\n",
+                         "repose_angle_along_deg = {}\nrepose_angle_across_deg = {}\nflowing_fraction = {}\n",
                          h.friction, h.clearance_along, h.clearance_across, h.stop_frequency_hz,
-                         h.restitution, h.repose_angle_deg, h.shift_rate_deg_s);
+                         h.restitution, h.repose_angle_along_deg, h.repose_angle_across_deg, h.flowing_fraction);
 }
 
 }  // namespace cargodyn::scenario

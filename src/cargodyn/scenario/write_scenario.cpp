@@ -172,8 +172,9 @@ void write_reduced(TomlText& t, const ReducedConfig& r, bool liquid) {
         t.key("clearance_across", h.clearance_across);
         t.key("stop_frequency_hz", h.stop_frequency_hz);
         t.key("restitution", h.restitution);
-        t.key("repose_angle_deg", h.repose_angle_deg);
-        t.key("shift_rate_deg_s", h.shift_rate_deg_s);
+        t.key("repose_angle_along_deg", h.repose_angle_along_deg);
+        t.key("repose_angle_across_deg", h.repose_angle_across_deg);
+        t.key("flowing_fraction", h.flowing_fraction);
     }
     if (r.parameters) t.key("parameters", *r.parameters);
 }

@@ -183,14 +183,21 @@ std::vector<double> nelder_mead(const std::function<double(const std::vector<dou
 }
 
 // The bed's parameters in an unbounded space: logarithms of the positive ones, the logit of
-// the bounded ones, so that Nelder-Mead cannot leave their ranges.
+// the bounded ones, so that Nelder-Mead cannot leave their ranges. The stop's frequency is kept
+// within 2-50 Hz: a bed on a wall is not softer than the truck's pitch mode (a softer stop made
+// the fitted bed bounce the truck), and a stiffer stop would shorten the sub-step.
 double logit(double x) { return std::log(x / (1.0 - x)); }
 double logistic(double y) { return 1.0 / (1.0 + std::exp(-y)); }
 
 std::vector<double> encode(const cargo::HeapParameters& h) {
-    return {std::log(h.friction), std::log(h.clearance_along + 1e-3), std::log(h.clearance_across + 1e-3),
-            std::log(h.stop_frequency_hz), logit(std::clamp(h.restitution, 0.01, 0.99)),
-            logit(std::clamp(h.repose_angle_deg / 80.0, 0.01, 0.99)), std::log(h.shift_rate_deg_s)};
+    return {std::log(h.friction),
+            std::log(h.clearance_along + 1e-3),
+            std::log(h.clearance_across + 1e-3),
+            logit(std::clamp((h.stop_frequency_hz - 2.0) / 48.0, 0.01, 0.99)),
+            logit(std::clamp(h.restitution / 0.5, 0.01, 0.99)),
+            logit(std::clamp(h.repose_angle_along_deg / 80.0, 0.01, 0.99)),
+            logit(std::clamp(h.repose_angle_across_deg / 80.0, 0.01, 0.99)),
+            logit(std::clamp(h.flowing_fraction, 0.01, 0.99))};
 }
 
 cargo::HeapParameters decode(const std::vector<double>& x) {
@@ -198,10 +205,11 @@ cargo::HeapParameters decode(const std::vector<double>& x) {
     h.friction = std::exp(x[0]);
     h.clearance_along = std::max(0.0, std::exp(x[1]) - 1e-3);
     h.clearance_across = std::max(0.0, std::exp(x[2]) - 1e-3);
-    h.stop_frequency_hz = std::exp(x[3]);
-    h.restitution = logistic(x[4]);
-    h.repose_angle_deg = 80.0 * logistic(x[5]);
-    h.shift_rate_deg_s = std::exp(x[6]);
+    h.stop_frequency_hz = 2.0 + 48.0 * logistic(x[3]);  // 2 ... 50 Hz
+    h.restitution = 0.5 * logistic(x[4]);  // a bed on a wall dissipates: at most its grains' 0.5
+    h.repose_angle_along_deg = 80.0 * logistic(x[5]);
+    h.repose_angle_across_deg = 80.0 * logistic(x[6]);
+    h.flowing_fraction = logistic(x[7]);
     return h;
 }
 
@@ -242,7 +250,14 @@ LiquidFit fit_liquid(const std::vector<FitRun>& runs, int modes) {
     const SettledCargo settled = shared_settled_cargo(runs);
     const cargo::CargoProperties twin = settled.model->properties();
     const auto shares = compartment_shares(*settled.model);
-    const auto theory = slosh_compartments(as_reduced(runs.front().scenario, modes), *settled.model);
+    // the theory starts the search (beyond the cylinder's table, extrapolated for that alone)
+    const auto theory = slosh_compartments(as_reduced(runs.front().scenario, modes), *settled.model, true);
+    bool extrapolated = false;
+    try {
+        slosh_compartments(as_reduced(runs.front().scenario, modes), *settled.model);
+    } catch (const ScenarioError&) {
+        extrapolated = true;
+    }
     LiquidFit out;
     for (int axis : {0, 1}) {
         std::vector<cargo::ModalRecord> records;
@@ -257,9 +272,23 @@ LiquidFit fit_liquid(const std::vector<FitRun>& runs, int modes) {
         // the theory's modes of one compartment, their masses as the whole tank's
         d.theory = axis == 0 ? theory.front().along : theory.front().across;
         for (auto& m : d.theory) m.mass *= twin.mass / theory.front().mass;
+        d.theory_extrapolated = extrapolated && axis == 1;
         std::vector<double> initial;
         for (const auto& m : d.theory) initial.push_back(m.frequency);
-        const cargo::ModalFit fit = cargo::fit_modes(records, initial);
+        // a mode the runs do not excite (a negative or indistinct mass) leaves the fit with one
+        // mode fewer, down to one; the file's head says so
+        cargo::ModalFit fit;
+        for (;;) {
+            try {
+                fit = cargo::fit_modes(records, initial);
+                break;
+            } catch (const SimulationError& e) {
+                if (initial.size() == 1) throw;
+                d.note += fmt::format("{} modes did not fit ({}); ", initial.size(), e.what());
+                initial.pop_back();
+                d.theory.pop_back();
+            }
+        }
         d.fitted = as_modes(fit.modes);
         d.force_residual = fit.force_residual;
         d.moment_residual = fit.moment_residual;
@@ -290,7 +319,8 @@ GranularFit fit_granular(const std::vector<FitRun>& runs) {
     cargo::HeapParameters start;
     start.friction = defaults_of.cargo.granular.wall_friction;
     start.restitution = defaults_of.cargo.granular.restitution;
-    start.repose_angle_deg = std::atan(defaults_of.cargo.granular.friction) * 180.0 / 3.141592653589793;
+    start.repose_angle_along_deg = start.repose_angle_across_deg =
+        std::atan(defaults_of.cargo.granular.friction) * 180.0 / 3.141592653589793;
     start.clearance_along = start.clearance_across = 0.01;  // a start off the boundary of the range
     std::vector<std::unique_ptr<cargo::PrescribedMotion>> motions;
     for (const FitRun& run : runs) motions.push_back(make_motion(*run.scenario.motion));
@@ -318,11 +348,11 @@ GranularFit fit_granular(const std::vector<FitRun>& runs) {
     // high repose): Nelder-Mead from a grid of starts, the best end kept
     std::vector<double> best;
     double best_value = 1e300;
-    for (double friction : {0.25, 0.5})
-        for (double repose : {8.0, 25.0})
+    for (double friction : {0.3, 0.6})
+        for (double repose : {15.0, 25.0})
             for (double clearance : {0.02, 0.15}) {
                 cargo::HeapParameters p = start;
-                p.friction = friction, p.repose_angle_deg = repose;
+                p.friction = friction, p.repose_angle_along_deg = p.repose_angle_across_deg = repose;
                 p.clearance_along = p.clearance_across = clearance;
                 int evaluations = 0;
                 const auto x = nelder_mead(residual, encode(p), 0.4, 800, evaluations);

@@ -20,6 +20,8 @@ struct FittedDirection {
     std::string direction;                     ///< "along" or "across"
     std::vector<cargo::SloshMode> fitted;      ///< the whole tank's modes
     std::vector<cargo::SloshMode> theory;      ///< compartment 1's theory, scaled to the tank
+    bool theory_extrapolated = false;          ///< beyond the cylinder's Ritz table
+    std::string note;                          ///< why fewer modes than asked, if so
     double force_residual = 0.0;               ///< RMS(residual) / RMS(sloshing force) [-]
     double moment_residual = 0.0;              ///< the same for the moment [-]
     std::vector<std::filesystem::path> runs;   ///< the runs it came from

@@ -84,7 +84,8 @@ std::vector<CompartmentShare> compartment_shares(const cargo::CargoModel& settle
     return shares;
 }
 
-std::vector<cargo::SloshCompartment> slosh_compartments(const Scenario& s, const cargo::CargoModel& settled) {
+std::vector<cargo::SloshCompartment> slosh_compartments(const Scenario& s, const cargo::CargoModel& settled,
+                                                        bool extrapolate) {
     const auto shares = compartment_shares(settled);
     const auto geometry = sections(settled);
     const auto& r = s.cargo.reduced;
@@ -123,7 +124,7 @@ std::vector<cargo::SloshCompartment> slosh_compartments(const Scenario& s, const
                                                s.tank.radius, sec.length, depth, c.mass, r.modes, g),
                                            r.damping_ratio);
                 if (!fitted_across)
-                    c.across = with_damping({cargo::circular_cylinder_transverse_mode(s.tank.radius, depth, c.mass, g)},
+                    c.across = with_damping({cargo::circular_cylinder_transverse_mode(s.tank.radius, depth, c.mass, g, extrapolate)},
                                             r.damping_ratio);
                 break;
             case TankShape::stl:
@@ -160,6 +161,9 @@ std::vector<cargo::HeapCompartment> heap_compartments(const Scenario& s, const c
             c.height = sec.height;
         }
         c.depth = fill_depth(s, sec, shares[k]);
+        c.surface_height = s.tank.shape == TankShape::cylinder
+                               ? c.depth - s.tank.radius + cargo::circular_segment_centre_depth(s.tank.radius, c.depth)
+                               : 0.5 * c.depth;
         out.push_back(c);
     }
     return out;

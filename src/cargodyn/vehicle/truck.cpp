@@ -175,10 +175,31 @@ void Truck::step() {
     add_brake_torques();
 
     // accelerations and semi-implicit Euler integration
+    const double t = data_->time;
     mj_step2(model_, data_);
     kinematics_stale_ = true;
+    check_stable(t);
     advance_tyres();
     check_finite();
+}
+
+void Truck::check_stable(double t) const {
+    // MuJoCo resets the state to the model's initial one when an acceleration, velocity or
+    // position becomes huge or non-finite, and goes on: stop instead of running on from a reset
+    const struct {
+        int warning;
+        const char* what;
+    } checks[] = {{mjWARN_BADQACC, "acceleration"}, {mjWARN_BADQVEL, "velocity"}, {mjWARN_BADQPOS, "position"}};
+    for (const auto& c : checks)
+        if (data_->warning[c.warning].number > 0) {
+            const int dof = data_->warning[c.warning].lastinfo;
+            const char* joint = dof >= 0 && dof < model_->nv ? mj_id2name(model_, mjOBJ_JOINT, model_->dof_jntid[dof]) : nullptr;
+            throw SimulationError(fmt::format(
+                "truck: the simulation became unstable at t = {:.6f} s: MuJoCo found a huge or non-finite {} "
+                "at DOF {} (joint '{}') and reset the state; the forces on the truck (the cargo's, the tyres') "
+                "grew without bound",
+                t, c.what, dof, joint ? joint : "?"));
+        }
 }
 
 TruckState Truck::save_state() const {

@@ -150,6 +150,8 @@ private:
     void add_cargo_wrench();
     void add_brake_torques();
     void advance_tyres();
+    /// Throw SimulationError when MuJoCo flagged the step at `t` [s] unstable (and reset it).
+    void check_stable(double t) const;
     void check_finite() const;
 
     TruckParameters parameters_;

@@ -193,7 +193,7 @@ HeapCompartment box_bed() {
     HeapCompartment c;
     c.centre = Vec3(0.0, 0.0, -0.75 + 0.33);
     c.mass = mass;
-    c.length = length, c.width = width, c.height = 1.5, c.depth = 0.66;
+    c.length = length, c.width = width, c.height = 1.5, c.depth = 0.66, c.surface_height = 0.33;
     return c;
 }
 
@@ -222,7 +222,7 @@ TEST(ReducedGranular, HeapShiftIsTheTiltedSectionsCentroid) {
 // share of the push once the bed is at rest.
 TEST(ReducedGranular, FrictionHoldsTheBedUntilItSlipsToTheStop) {
     HeapParameters p;
-    p.friction = 0.4, p.clearance_along = 0.1, p.repose_angle_deg = 80.0;
+    p.friction = 0.4, p.clearance_along = 0.1, p.repose_angle_along_deg = 80.0;
     ReducedGranularModel held = bed_model(p);
     held.advance_to(2.0, accelerating(Vec3(-0.3 * g, 0.0, 0.0)));
     EXPECT_EQ(held.slide(0).first, 0.0);
@@ -234,17 +234,20 @@ TEST(ReducedGranular, FrictionHoldsTheBedUntilItSlipsToTheStop) {
     EXPECT_NEAR(slipping.kinetic_energy(), 0.0, 1e-6);
 }
 
-// Reference: the hysteresis of a granular surface: beyond the repose angle it slides to the
-// repose limit; back inside the limit it stays (docs/results.md: a bed shifted by a turn stays
-// shifted). Tolerance: the slope reaches atan(a/g) - repose exactly (the rate is fast enough).
+// Reference: the hysteresis of a granular surface: beyond the repose angle it flows until it
+// stands at the repose (the flowing heap's momentum carries it a little past, never past the
+// apparent horizontal); back inside the repose it stays (docs/results.md: a bed shifted by a
+// turn stays shifted). Tolerance: the bounds are exact; at rest means no kinetic energy left.
 TEST(ReducedGranular, AShiftedBedStaysShifted) {
     HeapParameters p;
-    p.friction = 2.0, p.repose_angle_deg = 20.0, p.shift_rate_deg_s = 30.0;
+    p.friction = 2.0, p.repose_angle_across_deg = 20.0;
     ReducedGranularModel model = bed_model(p);
-    const double a = 0.6 * g;
+    const double a = 0.5 * g;  // the apparent gravity leans 26.6 deg, 6.6 past the repose
     model.advance_to(3.0, accelerating(Vec3(0.0, -a, 0.0)));  // the bed leans to +y
     const double slope = model.slopes(0).second;
-    EXPECT_NEAR(slope, std::atan(0.6) - 20.0 * pi / 180.0, 1e-9);
+    EXPECT_GE(slope, std::atan(0.5) - 20.0 * pi / 180.0 - 1e-9);
+    EXPECT_LT(slope, 20.0 * pi / 180.0);  // not so far that it flows back when the push ends
+    EXPECT_EQ(model.kinetic_energy(), 0.0);
     model.advance_to(6.0, accelerating(Vec3::Zero()));
     EXPECT_EQ(model.slopes(0).second, slope);
     EXPECT_GT(model.centre_of_gravity().y(), 0.05);
