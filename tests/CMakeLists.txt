@@ -51,6 +51,8 @@ cargodyn_test_folder(validation/rollover validation cargodyn_setup cargodyn_cosi
 # the vehicle alone (MuJoCo, no particles); cargodyn_vehicle_scenario is defined in cmake/vehicle.cmake
 cargodyn_test_folder(unit/vehicle unit cargodyn_vehicle_scenario)
 cargodyn_test_folder(validation/vehicle validation cargodyn_vehicle_scenario)
+# the reduced cargo models against exact results (docs/models/reduced_cargo.md)
+cargodyn_test_folder(validation/reduced validation cargodyn_cargo)
 cargodyn_test_folder(integration integration cargodyn_scenario cargodyn_io ENVIRONMENT OMP_NUM_THREADS=1)
 # the cargo FMU through our importer (docs/fmu.md); the FMUs are built by the cargodyn program
 cargodyn_test_folder(fmu integration cargodyn_fmu cargodyn_cosim cargodyn_vehicle_scenario ENVIRONMENT OMP_NUM_THREADS=1)

@@ -75,7 +75,7 @@ int fit_reduced(const std::vector<std::filesystem::path>& run_dirs, const std::f
         const setup::GranularFit fit = setup::fit_granular(runs);
         const std::string comment = fmt::format(
             "# A reduced granular cargo fitted by cargodyn fit-reduced from the particle runs below\n"
-            "# (docs/models/reduced_granular.md): wrench residual {:.4f} of the weight with the defaults,\n"
+            "# (docs/models/reduced_cargo.md): wrench residual {:.4f} of the weight with the defaults,\n"
             "# {:.4f} fitted ({} evaluations).\n{}",
             fit.residual_before, fit.residual_after, fit.evaluations, runs_comment(run_dirs));
         text = scenario::fitted_file_text(comment, fit.parameters);

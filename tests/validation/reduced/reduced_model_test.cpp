@@ -9,6 +9,7 @@
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/geometry/tank_builders.hpp"
 #include "cargodyn/geometry/tilted_fill.hpp"
+#include "support/measured.hpp"
 
 #include <gtest/gtest.h>
 
@@ -76,6 +77,8 @@ TEST(SloshingTheory, RectangularModesCloseTheStaticMoment) {
     const double first = two[0].mass / std::pow(two[0].frequency, 2) / moment;
     EXPECT_GT(first, 0.985);
     EXPECT_GT(first + two[1].mass / std::pow(two[1].frequency, 2) / moment, 0.997);
+    test::record_measuredf("20 modes: %.7f of m L^2/(12 h g); one mode %.4f, two %.4f", moment * 12.0 * depth * g / (mass * length * length),
+                           first, first + two[1].mass / std::pow(two[1].frequency, 2) / moment);
 }
 
 // Reference: the Ritz values of the horizontal cylinder's first transverse mode at h/D = 0.5,
@@ -92,6 +95,8 @@ TEST(SloshingTheory, CylinderTransverseModeFromTheRitzTable) {
     EXPECT_NEAR(between.frequency * between.frequency * r / g, 0.5 * (1.3557 + 1.5075), 1e-9);
     EXPECT_THROW(circular_cylinder_transverse_mode(r, 1.7 * r, mass, g), ScenarioError);
     EXPECT_NEAR(circular_fill_depth(r, 0.5), r, 1e-9);
+    test::record_measuredf("h/D 0.5: w^2 R/g %.4f, m1/m %.3f; h/D 0.55: w^2 R/g %.4f", half.frequency * half.frequency * r / g,
+                           half.mass / mass, between.frequency * between.frequency * r / g);
 }
 
 // Reference: without damping and with a tank that does not turn, a mode's energy in the tank
@@ -106,6 +111,7 @@ TEST(ReducedLiquid, UndampedEnergyIsConservedUnderConstantAcceleration) {
     const double scale = mass * a.squaredNorm() / 1.0;  // the order of the energies involved
     for (int k = 1; k <= 200; ++k) model.advance_to(0.001 + 0.1 * k, accelerating(a));
     EXPECT_NEAR(model.mode_energy(f), start, 1e-8 * scale);
+    test::record_measuredf("energy drift over 20 s: %.2e of m a^2", std::abs(model.mode_energy(f) - start) / scale);
     EXPECT_GT(model.kinetic_energy(), 0.0);  // it is sloshing
 }
 
@@ -119,6 +125,8 @@ TEST(ReducedLiquid, AtRestGivesTheWeightAtTheSettledCentre) {
     EXPECT_LT((w.world.force - weight).norm(), 1e-9 * mass * g);
     EXPECT_LT((w.world.torque - centre.cross(weight)).norm(), 1e-9 * mass * g);
     for (double q : model.displacements()) EXPECT_EQ(q, 0.0);
+    test::record_measuredf("force error %.1e N, torque error %.1e N m", (w.world.force - weight).norm(),
+                           (w.world.torque - centre.cross(weight)).norm());
 }
 
 // Reference: under a steady lateral acceleration a the free surface tilts by a/g, which moves
@@ -139,6 +147,7 @@ TEST(ReducedLiquid, SteadyLateralAccelerationTiltsTheSurfaceByAOverG) {
     const Vec3 force = mass * (Vec3(0.0, 0.0, -g) - a);
     EXPECT_LT((last.tank.force - force).norm(), 1e-6 * force.norm());
     EXPECT_LT((last.tank.torque - model.centre_of_gravity().cross(force)).norm(), 1e-6 * force.norm());
+    test::record_measuredf("shift %.5f m against (a/g) W^2/(12 h) = %.5f m (ratio %.4f)", shift.y(), expected, shift.y() / expected);
     (void)w;
 }
 
@@ -164,6 +173,7 @@ TEST(ReducedLiquid, RestoredStateContinuesBitForBit) {
         EXPECT_EQ(std::bit_cast<std::uint64_t>(a.world.torque[k]), std::bit_cast<std::uint64_t>(c.world.torque[k]));
     }
     EXPECT_THROW(other.restore_state(std::span(state).first(8)), SimulationError);
+    test::record_measured("restored and cloned: the same bits");
 }
 
 // Reference: the coupler subtracts mean_rigid_cargo_wrench of the interval; the reduced model's
@@ -180,6 +190,7 @@ TEST(ReducedLiquid, AtRestAnIntervalIsTheTwinsWrench) {
     }
     iv.t_begin = 0.5, iv.t_end = 0.501;
     EXPECT_THROW(model.advance(iv), SimulationError);
+    test::record_measured("the twin's wrench to the bit");
 }
 
 TEST(ReducedLiquid, ModesThatMoveMoreThanTheLiquidAreRefused) {
@@ -187,6 +198,7 @@ TEST(ReducedLiquid, ModesThatMoveMoreThanTheLiquidAreRefused) {
     c.along[0].mass = 2.0 * mass;
     EXPECT_THROW(ReducedLiquidModel(twin_of(mass, c.centre), {c}, geometry::make_box_tank(length, width, 1.5, 1, 0.0)),
                  SimulationError);
+    test::record_measured("refused with SimulationError");
 }
 
 HeapCompartment box_bed() {
@@ -214,6 +226,7 @@ TEST(ReducedGranular, HeapShiftIsTheTiltedSectionsCentroid) {
     EXPECT_NEAR(shift.y(), tilted.y - level.y, 1e-9);
     EXPECT_NEAR(shift.z(), tilted.z - level.z, 1e-9);
     EXPECT_NEAR(max_heap_slope(c, true), std::atan(2.0 * 0.66 / length), 1e-12);
+    test::record_measuredf("dy %.6f m, dz %.6f m against %.6f, %.6f", shift.y(), shift.z(), tilted.y - level.y, tilted.z - level.z);
 }
 
 // Reference: Coulomb's law: a bed whose floor friction holds a/g < mu does not move; the model
@@ -232,6 +245,7 @@ TEST(ReducedGranular, FrictionHoldsTheBedUntilItSlipsToTheStop) {
     EXPECT_GE(slipping.slide(0).first, 0.1 + (0.6 - 0.4) * g / (omega * omega) - 1e-9);
     EXPECT_LE(slipping.slide(0).first, 0.1 + (0.6 + 0.4) * g / (omega * omega) + 1e-9);
     EXPECT_NEAR(slipping.kinetic_energy(), 0.0, 1e-6);
+    test::record_measuredf("held at 0.3 g: slide %.1e m; at 0.6 g: %.4f m", held.slide(0).first, slipping.slide(0).first);
 }
 
 // Reference: the hysteresis of a granular surface: beyond the repose angle it flows until it
@@ -251,6 +265,7 @@ TEST(ReducedGranular, AShiftedBedStaysShifted) {
     model.advance_to(6.0, accelerating(Vec3::Zero()));
     EXPECT_EQ(model.slopes(0).second, slope);
     EXPECT_GT(model.centre_of_gravity().y(), 0.05);
+    test::record_measuredf("slope %.2f deg under 26.57 deg (repose 20), %.2f deg after", slope * 180.0 / pi, model.slopes(0).second * 180.0 / pi);
 }
 
 TEST(ReducedGranular, AtRestGivesTheWeightAtTheSettledCentre) {
@@ -259,6 +274,7 @@ TEST(ReducedGranular, AtRestGivesTheWeightAtTheSettledCentre) {
     const Vec3 weight(0.0, 0.0, -mass * g);
     EXPECT_LT((w.world.force - weight).norm(), 1e-9 * mass * g);
     EXPECT_LT((w.world.torque - box_bed().centre.cross(weight)).norm(), 1e-9 * mass * g);
+    test::record_measuredf("force error %.1e N", (w.world.force - weight).norm());
 }
 
 }  // namespace
