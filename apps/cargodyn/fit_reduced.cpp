@@ -57,6 +57,9 @@ std::string liquid_comment(const setup::LiquidFit& fit, int modes) {
             s += "\n";
         }
     }
+    for (const auto& [dir, axis] : fit.inertia_runs)
+        s += fmt::format("# {} inertia: {:.3f} of the frozen liquid's, from\n#   {}\n",
+                         axis == 0 ? "roll" : axis == 1 ? "pitch" : "yaw", fit.inertia_factors[axis], dir.string());
     return s + "# The whole tank's modes, shared out by the compartments' masses.\n";
 }
 
@@ -70,7 +73,7 @@ int fit_reduced(const std::vector<std::filesystem::path>& run_dirs, const std::f
     std::string text;
     if (liquid) {
         const setup::LiquidFit fit = setup::fit_liquid(runs, modes);
-        text = scenario::fitted_file_text(liquid_comment(fit, modes), fit.compartments);
+        text = scenario::fitted_file_text(liquid_comment(fit, modes), fit.compartments, fit.inertia_factors);
     } else {
         const setup::GranularFit fit = setup::fit_granular(runs);
         const std::string comment = fmt::format(

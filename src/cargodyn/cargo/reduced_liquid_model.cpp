@@ -42,9 +42,10 @@ double liquid_max_step(const std::vector<SloshCompartment>& compartments) {
 
 ReducedLiquidModel::ReducedLiquidModel(const CargoProperties& twin,
                                        std::vector<SloshCompartment> compartments,
-                                       geometry::TriangleMesh tank, Vec3 gravity_world)
+                                       geometry::TriangleMesh tank, Vec3 gravity_world,
+                                       Vec3 inertia_change)
     : ReducedCargoModel(twin, std::move(tank), liquid_max_step(compartments), gravity_world),
-      compartments_(std::move(compartments)) {
+      compartments_(std::move(compartments)), inertia_change_(inertia_change) {
     for (std::size_t k = 0; k < compartments_.size(); ++k) {
         const SloshCompartment& c = compartments_[k];
         check_modes(c, k);
@@ -82,6 +83,8 @@ void ReducedLiquidModel::step(double h, const FrameLoads& begin, const FrameLoad
 
 Wrench ReducedLiquidModel::extra_wrench(const FrameLoads& loads) const {
     Wrench extra;
+    // the inertia the frozen twin has beyond the liquid's: a couple, the same about any point
+    extra.torque = -inertia_change_.cwiseProduct(loads.angular_acceleration_tank);
     const Vec3& w = loads.angular_velocity_tank;
     for (const Element& e : elements_) {
         const Vec3 at = e.rest + e.q * e.axis;
@@ -180,6 +183,7 @@ void ReducedLiquidModel::add_model_summary(io::JsonValue& reduced) const {
         list.push_back(std::move(o));
     }
     reduced["compartments"] = std::move(list);
+    reduced["inertia_change_kg_m2"] = io::JsonValue::array({inertia_change_.x(), inertia_change_.y(), inertia_change_.z()});
 }
 
 }  // namespace cargodyn::cargo

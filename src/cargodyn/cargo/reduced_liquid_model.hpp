@@ -28,10 +28,14 @@ class ReducedLiquidModel final : public ReducedCargoModel {
 public:
     /// `twin`: the whole settled cargo (its mass must be the compartments' sum); `tank` for
     /// tank.vtp. Throws SimulationError for a mode with w <= 0, m < 0, zeta < 0 or a compartment
-    /// whose modes move more mass than it has.
+    /// whose modes move more mass than it has. `inertia_change` [kg m^2, tank axes]: the
+    /// liquid's moments of inertia about x, y, z through its centre less the frozen twin's
+    /// (<= 0: a liquid does not turn with its tank); the model's wrench then has
+    /// -diag(change) alpha, as the twin keeps the frozen inertia (a rigid body's inertia must
+    /// satisfy the triangle inequality, a liquid's need not).
     ReducedLiquidModel(const CargoProperties& twin, std::vector<SloshCompartment> compartments,
-                       geometry::TriangleMesh tank,
-                       Vec3 gravity_world = Vec3(0.0, 0.0, -standard_gravity));
+                       geometry::TriangleMesh tank, Vec3 gravity_world = Vec3(0.0, 0.0, -standard_gravity),
+                       Vec3 inertia_change = Vec3::Zero());
 
     std::unique_ptr<CargoModel> clone() const override;
     std::string kind() const override { return "reduced liquid"; }
@@ -69,6 +73,7 @@ private:
 
     std::vector<SloshCompartment> compartments_;
     std::vector<Element> elements_;
+    Vec3 inertia_change_;  ///< [kg m^2, tank axes]
 };
 
 /// The longest sub-step the modes allow: 1/50 of the shortest period, at most 1 ms.

@@ -14,7 +14,16 @@ namespace {
 constexpr double degree = std::numbers::pi / 180.0;
 constexpr double two_pi = 2.0 * std::numbers::pi;
 
-const std::vector<std::string> liquid_keys = {"modes", "damping_ratio"};
+const std::vector<std::string> liquid_keys = {"modes", "damping_ratio", "roll_inertia_factor",
+                                              "pitch_inertia_factor", "yaw_inertia_factor"};
+
+/// The three inertia factors present in `r`, over the values `config` has.
+void read_inertia_factors(TableReader& r, ReducedConfig& config) {
+    for (auto [key, value] : {std::pair{"roll_inertia_factor", &config.roll_inertia_factor},
+                              std::pair{"pitch_inertia_factor", &config.pitch_inertia_factor},
+                              std::pair{"yaw_inertia_factor", &config.yaw_inertia_factor}})
+        *value = r.number(key, *value, Range::closed(0.0, 1.0));
+}
 const std::vector<std::string> granular_keys = {"friction",           "clearance_along",
                                                 "clearance_across",   "stop_frequency_hz",
                                                 "restitution",        "repose_angle_along_deg",
@@ -71,6 +80,7 @@ void read_fitted_file(const std::filesystem::path& file, bool liquid, ReducedCon
         return;
     }
     config.fitted.clear();
+    read_inertia_factors(r, config);
     for (int k = 1; r.has(fmt::format("compartment_{}", k)); ++k) {
         TableReader c = *r.table(fmt::format("compartment_{}", k));
         FittedCompartment fitted;
@@ -104,6 +114,7 @@ ReducedConfig read_reduced(std::optional<TableReader> table, const CargoConfig& 
         reject_keys(r, granular_keys, "liquid", liquid_keys);
         config.modes = static_cast<int>(r.integer("modes", config.modes, 1, 10));
         config.damping_ratio = r.number("damping_ratio", config.damping_ratio, Range::closed(0.0, 1.0));
+        read_inertia_factors(r, config);
     } else {
         reject_keys(r, liquid_keys, "granular", granular_keys);
         read_heap(r, config.heap);
@@ -121,8 +132,12 @@ ReducedConfig read_reduced(std::optional<TableReader> table, const CargoConfig& 
     return config;
 }
 
-std::string fitted_file_text(const std::string& comment, const std::vector<FittedCompartment>& liquid) {
+std::string fitted_file_text(const std::string& comment, const std::vector<FittedCompartment>& liquid,
+                             const std::array<double, 3>& inertia_factors) {
     std::string text = comment + "kind = \"liquid\"\n";
+    text += fmt::format("# the liquid's moments of inertia about its centre over the frozen liquid's\n"
+                        "roll_inertia_factor = {}\npitch_inertia_factor = {}\nyaw_inertia_factor = {}\n",
+                        inertia_factors[0], inertia_factors[1], inertia_factors[2]);
     for (std::size_t k = 0; k < liquid.size(); ++k)
         for (const char* direction : {"along", "across"}) {
             const auto& modes = std::string(direction) == "along" ? liquid[k].along : liquid[k].across;

@@ -5,6 +5,7 @@
 #include "cargodyn/scenario/scenario.hpp"
 #include "cargodyn/scenario/table_reader.hpp"
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -21,7 +22,9 @@ void read_fitted_file(const std::filesystem::path& file, bool liquid, ReducedCon
 
 /// The text of a fitted-model file: `kind` = "liquid" with the compartments' modes, or
 /// "granular" with `heap`; `comment` (one or more lines) heads it.
-std::string fitted_file_text(const std::string& comment, const std::vector<FittedCompartment>& liquid);
+/// `inertia_factors`: roll, pitch, yaw (ReducedConfig's).
+std::string fitted_file_text(const std::string& comment, const std::vector<FittedCompartment>& liquid,
+                             const std::array<double, 3>& inertia_factors = {1.0, 1.0, 1.0});
 std::string fitted_file_text(const std::string& comment, const cargo::HeapParameters& heap);
 
 }  // namespace cargodyn::scenario

@@ -102,6 +102,12 @@ struct FittedCompartment {
 struct ReducedConfig {
     int modes = 2;                  ///< liquid: modes per direction from theory
     double damping_ratio = 0.005;   ///< liquid: the theory's modes' damping ratio [-]
+    /// liquid: the liquid's moments of inertia about x, y, z through its centre (roll, pitch,
+    /// yaw) over the frozen liquid's: a liquid does not turn with its tank, and what its modes
+    /// do not carry is far less [-]
+    double roll_inertia_factor = 1.0;
+    double pitch_inertia_factor = 1.0;
+    double yaw_inertia_factor = 1.0;
     /// A fitted model (cargodyn fit-reduced): a liquid's modes by compartment, or a granulate's
     /// parameters, which replace the table's and the defaults.
     std::optional<std::filesystem::path> parameters;

@@ -165,6 +165,9 @@ void write_reduced(TomlText& t, const ReducedConfig& r, bool liquid) {
     if (liquid) {
         t.key("modes", r.modes);
         t.key("damping_ratio", r.damping_ratio);
+        t.key("roll_inertia_factor", r.roll_inertia_factor);
+        t.key("pitch_inertia_factor", r.pitch_inertia_factor);
+        t.key("yaw_inertia_factor", r.yaw_inertia_factor);
     } else {
         const cargo::HeapParameters& h = r.heap;
         t.key("friction", h.friction);

@@ -81,6 +81,12 @@ scenario::Scenario as_reduced(scenario::Scenario s, int modes) {
     return s;
 }
 
+/// A run that turns the tank (roll_sine, or a table with angles) rather than accelerating it.
+bool is_rotation_run(const FitRun& run) {
+    const auto kind = run.scenario.motion->kind;
+    return kind == scenario::MotionKind::roll_sine || kind == scenario::MotionKind::table;
+}
+
 /// The unit axis the run's prescribed acceleration points along (x or y).
 int excited_axis(const FitRun& run) {
     const auto& m = *run.scenario.motion;
@@ -213,6 +219,46 @@ cargo::HeapParameters decode(const std::vector<double>& x) {
     return h;
 }
 
+void fit_inertia(const std::vector<FitRun>& runs, const SettledCargo& settled,
+                 const std::vector<CompartmentShare>& shares, LiquidFit& fit) {
+    // the fitted modes on the frozen twin, run under each turning motion: about the axis it
+    // turns most, the moment they leave is the inertia the frozen twin has too many, -dI alpha
+    // (least squares over the runs of that axis)
+    const cargo::CargoProperties frozen = settled.model->properties();
+    std::vector<cargo::SloshCompartment> compartments;
+    for (std::size_t k = 0; k < shares.size(); ++k) {
+        cargo::SloshCompartment c;
+        c.centre = shares[k].centre, c.mass = shares[k].mass;
+        c.along = fit.compartments[k].along, c.across = fit.compartments[k].across;
+        compartments.push_back(std::move(c));
+    }
+    Vec3 moment_alpha = Vec3::Zero(), alpha_alpha = Vec3::Zero();
+    for (const FitRun& run : runs) {
+        if (!is_rotation_run(run)) continue;
+        const auto motion_model = make_motion(*run.scenario.motion);
+        const cargo::MotionFunction motion = [&](double t) { return motion_model->at(t); };
+        cargo::ReducedLiquidModel model(frozen, compartments, *settled.model->tank());
+        Vec3 run_moment = Vec3::Zero(), run_alpha = Vec3::Zero();
+        for (std::size_t k = 0; k < run.time.size(); ++k) {
+            const cargo::CargoWrench w = model.advance_to(run.time[k], motion);
+            const double span = k > 0 ? run.time[k] - run.time[k - 1] : run.time[0];
+            const TankMotion m = motion(run.time[k] - 0.5 * span);
+            const Vec3 alpha = m.rotation_tank_to_world.transpose() * m.angular_acceleration;
+            run_moment += (run.torque[k] - w.tank.torque).cwiseProduct(-alpha);
+            run_alpha += alpha.cwiseProduct(alpha);
+        }
+        int axis = 0;
+        run_alpha.maxCoeff(&axis);
+        moment_alpha[axis] += run_moment[axis];
+        alpha_alpha[axis] += run_alpha[axis];
+        fit.inertia_runs.push_back({run.dir, axis});
+    }
+    for (int axis = 0; axis < 3; ++axis)
+        if (alpha_alpha[axis] > 0.0)
+            fit.inertia_factors[axis] = std::clamp(
+                (frozen.inertia(axis, axis) + moment_alpha[axis] / alpha_alpha[axis]) / frozen.inertia(axis, axis), 0.0, 1.0);
+}
+
 }  // namespace
 
 FitRun read_fit_run(const std::filesystem::path& dir) {
@@ -264,7 +310,7 @@ LiquidFit fit_liquid(const std::vector<FitRun>& runs, int modes) {
         FittedDirection d;
         d.direction = axis == 0 ? "along" : "across";
         for (const FitRun& run : runs)
-            if (excited_axis(run) == axis) {
+            if (!is_rotation_run(run) && excited_axis(run) == axis) {
                 records.push_back(modal_record(run, twin, *settled.model->tank(), axis));
                 d.runs.push_back(run.dir);
             }
@@ -306,6 +352,7 @@ LiquidFit fit_liquid(const std::vector<FitRun>& runs, int modes) {
         }
         out.compartments.push_back(std::move(c));
     }
+    fit_inertia(runs, settled, shares, out);
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include "cargodyn/cargo/reduced_parameters.hpp"
 #include "cargodyn/scenario/scenario.hpp"
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -30,6 +31,11 @@ struct FittedDirection {
 struct LiquidFit {
     std::vector<scenario::FittedCompartment> compartments;  ///< the modes shared out by mass
     std::vector<FittedDirection> directions;
+    /// From the runs that turn the tank (roll_sine, a table), if any: the liquid's moments of
+    /// inertia about x, y, z over the frozen liquid's that, with the fitted modes, explain their
+    /// moments best [-]; 1 about an axis no run turns.
+    std::array<double, 3> inertia_factors{1.0, 1.0, 1.0};
+    std::vector<std::pair<std::filesystem::path, int>> inertia_runs;  ///< each with its axis
 };
 
 struct GranularFit {
@@ -52,7 +58,8 @@ struct FitRun {
 /// for a folder that is not a finished prescribed-motion run of a granular or liquid cargo.
 FitRun read_fit_run(const std::filesystem::path& dir);
 
-/// Fit `modes` modes per direction to liquid runs of one tank and cargo.
+/// Fit `modes` modes per direction to liquid runs of one tank and cargo: constant_acceleration
+/// runs along x or y give the modes, runs that turn the tank the inertia about their axis.
 LiquidFit fit_liquid(const std::vector<FitRun>& runs, int modes);
 
 /// Fit the reduced bed's parameters to granular runs of one tank and cargo.

@@ -171,8 +171,14 @@ std::vector<cargo::HeapCompartment> heap_compartments(const Scenario& s, const c
 
 std::unique_ptr<cargo::CargoModel> make_reduced_model(const Scenario& s, const cargo::CargoModel& settled) {
     if (s.cargo.settles_as == scenario::CargoModelKind::liquid)
-        return std::make_unique<cargo::ReducedLiquidModel>(settled.properties(), slosh_compartments(s, settled),
-                                                           *settled.tank());
+    {
+        const cargo::CargoProperties twin = settled.properties();
+        const auto& r = s.cargo.reduced;
+        const Vec3 change = Vec3(r.roll_inertia_factor - 1.0, r.pitch_inertia_factor - 1.0, r.yaw_inertia_factor - 1.0)
+                                .cwiseProduct(twin.inertia.diagonal());
+        return std::make_unique<cargo::ReducedLiquidModel>(twin, slosh_compartments(s, settled), *settled.tank(),
+                                                           Vec3(0.0, 0.0, -standard_gravity), change);
+    }
     return std::make_unique<cargo::ReducedGranularModel>(settled.properties(), heap_compartments(s, settled),
                                                          s.cargo.reduced.heap, *settled.tank());
 }
