@@ -86,7 +86,10 @@ void write_summary(const scenario::Scenario& s, const cargo::SettlingFacts& sett
     o["duration_s"] = duration;
     o["steps"] = report.steps;
     o["wall_time_s"] = report.wall_seconds;
-    o["us_per_particle_step"] = report.microseconds_per_particle_step;
+    // a model without particles (rigid, reduced) has no particle-step
+    o["us_per_particle_step"] = report.microseconds_per_particle_step > 0.0
+                                    ? io::JsonValue(report.microseconds_per_particle_step)
+                                    : io::JsonValue(nullptr);
     o["threads"] = s.run.threads;
     o["settling"] = io::JsonValue::Object{{"time_s", settled.time},
                                           {"converged", settled.converged},

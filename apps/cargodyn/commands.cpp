@@ -157,10 +157,12 @@ int run(const std::filesystem::path& file, const std::filesystem::path& out,
             fmt::print(stderr, "cargodyn: warning: the figures could not be drawn (see "
                                "tools/plot_cargo.py); the results are complete\n");
     });
-    if (!options.quiet)
+    if (!options.quiet && report.microseconds_per_particle_step > 0.0)
         fmt::print("{} steps in {:.1f} s ({:.3f} us per particle-step); results in {}\n",
                    report.steps, report.wall_seconds, report.microseconds_per_particle_step,
                    out.string());
+    else if (!options.quiet)
+        fmt::print("{} steps in {:.3f} s; results in {}\n", report.steps, report.wall_seconds, out.string());
     return 0;
 }
 

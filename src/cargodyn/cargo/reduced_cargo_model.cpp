@@ -16,9 +16,18 @@ FrameLoads lerp(const FrameLoads& a, const FrameLoads& b, double s) {
             r * a.angular_acceleration_tank + s * b.angular_acceleration_tank};
 }
 
+namespace {
+/// The twin's mass properties as the reduced model reports them: it has no particles.
+CargoProperties without_particles(CargoProperties p) {
+    p.particles = 0;
+    return p;
+}
+}  // namespace
+
 ReducedCargoModel::ReducedCargoModel(const CargoProperties& twin, geometry::TriangleMesh tank,
                                      double max_step, Vec3 gravity_world)
-    : rigid_(twin, std::move(tank), gravity_world), max_step_(max_step), gravity_world_(gravity_world) {
+    : rigid_(without_particles(twin), std::move(tank), gravity_world), max_step_(max_step),
+      gravity_world_(gravity_world) {
     if (!(max_step > 0.0))
         throw SimulationError(fmt::format("reduced cargo: the sub-step must be positive, got {} s", max_step));
 }

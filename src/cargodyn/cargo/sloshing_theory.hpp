@@ -21,7 +21,8 @@ namespace cargodyn::cargo {
 /// k_n = (2n-1) pi / L: w_n^2 = g k_n tanh(k_n h), m_n / m = 8 tanh(k_n h) / ((2n-1)^3 pi^3 h / L),
 /// h_n = h/2 - (2 / k_n) tanh(k_n h / 2). Under a steady acceleration a the masses move by
 /// a / w_n^2 and their static moment sum m_n / w_n^2 tends to m L^2 / (12 h g), the moment of
-/// the surface tilted by a/g: 98.8 % of it with one mode, 99.8 % with two.
+/// the surface tilted by a/g: 98.6 % of it with one mode (96 / pi^4, whatever the depth), 99.8 %
+/// with two.
 std::vector<SloshMode> rectangular_tank_modes(double length, double depth, double mass, int modes,
                                               double g);
 

@@ -72,7 +72,7 @@ TEST(SloshingTheory, RectangularModesCloseTheStaticMoment) {
     for (const auto& m : modes) moment += m.mass / (m.frequency * m.frequency), moved += m.mass;
     EXPECT_NEAR(moment, mass * length * length / (12.0 * depth * g), 4e-6 * moment);
     EXPECT_LT(moved, mass);
-    // one mode holds 98.6 % of it at this depth, two 99.8 % (the figures of the header)
+    // one mode holds 96 / pi^4 = 98.6 % of it, two 99.8 % (the figures of the header)
     const auto two = rectangular_tank_modes(length, depth, mass, 2, g);
     const double first = two[0].mass / std::pow(two[0].frequency, 2) / moment;
     EXPECT_GT(first, 0.985);
