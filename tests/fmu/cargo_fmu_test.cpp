@@ -108,17 +108,20 @@ TEST_P(FmuTest, AReducedCargoRunsThroughTheFmuAsInProcess) {
     EXPECT_EQ(read_file(through / "timeseries.csv"), read_file(in_process / "timeseries.csv"));
     const std::string wrench = read_file(in_process / "cargo_wrench.csv");
     EXPECT_NE(read_file(in_process / "cosim.json").find("\"cargo_model\": \"reduced\""), std::string::npos);
-    // the applied torque about y (cargo less twin) of the last interval: the shifted bed's moment
-    const auto last = wrench.substr(wrench.rfind('\n', wrench.size() - 2) + 1);
-    std::vector<double> cells;
-    for (std::size_t at = 0; at < last.size();) {
-        const auto comma = last.find(',', at);
-        cells.push_back(std::stod(last.substr(at, comma - at)));
-        if (comma == std::string::npos) break;
-        at = comma + 1;
+    // the applied force along x (cargo less twin): the flowing bed's inertia, about 0.8 m/s^2 of
+    // relative acceleration on 150 kg while the braking leans the apparent gravity past the repose
+    double peak = 0.0;
+    std::istringstream rows(wrench);
+    std::string row;
+    std::getline(rows, row);  // the header
+    while (std::getline(rows, row)) {
+        std::vector<double> cells;
+        std::istringstream in(row);
+        for (std::string cell; std::getline(in, cell, ',');) cells.push_back(std::stod(cell));
+        ASSERT_GT(cells.size(), 13u) << row;
+        peak = std::max(peak, std::abs(cells[13]));
     }
-    ASSERT_GT(cells.size(), 17u);
-    EXPECT_GT(std::abs(cells[17]), 1.0) << "the reduced bed did not move: " << last;
+    EXPECT_GT(peak, 20.0) << "the reduced bed did not move";
 }
 
 TEST_P(FmuTest, DrivenWithABrakingRunsTankMotionTheFmuGivesItsCargoWrenchBitForBit) {
