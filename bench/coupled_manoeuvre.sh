@@ -20,8 +20,8 @@ import json, sys
 c = json.load(open(sys.argv[1] + "/cosim.json"))
 s = json.load(open(sys.argv[1] + "/settle.json"))
 wall, sim = c["wall_time_s"], c["simulated_time_s"]
-# a cargo without particles (rigid, reduced) has no particle-step
-per_step = "%12.4f" % (1e6 * c["cargo_time_s"] / (sim / s["time_step_s"] * c["particles"])) if c["particles"] else "%12s" % "-"
+# a cargo without particles or a step of its own (rigid, reduced) has no particle-step
+per_step = "%12.4f" % (1e6 * c["cargo_time_s"] / (sim / s["time_step_s"] * c["particles"])) if c["particles"] and "time_step_s" in s else "%12s" % "-"
 print("%-34s %9d %8.2fs %7.3fs %9.3f %7.1f%% %7.1f%% %7.2f%% %s" % (
     sys.argv[2], c["particles"], sim, wall, sim / wall,
     100 * c["vehicle_and_output_time_s"] / wall, 100 * c["cargo_time_s"] / wall,

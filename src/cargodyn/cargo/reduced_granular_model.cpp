@@ -46,10 +46,26 @@ double stop_acceleration(double s, double u, double d, double omega, double zeta
     return a * beyond < 0.0 ? a : 0.0;
 }
 
+/// Linear interpolation of `y` at `x` in the increasing table `xs` (clamped at its ends).
+double interpolate_in(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+    if (x <= xs.front()) return ys.front();
+    if (x >= xs.back()) return ys.back();
+    const std::size_t k = std::upper_bound(xs.begin(), xs.end(), x) - xs.begin();
+    const double w = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
+    return (1.0 - w) * ys[k - 1] + w * ys[k];
+}
+
+/// Coulomb's friction over a sub-step, implicitly: the trial velocity `v + h drive`, brought to
+/// rest if the friction impulse `h limit` can hold it, else reduced by that impulse.
+double coulomb(double v, double drive, double limit, double h) {
+    const double trial = v + h * drive;
+    if (std::abs(trial) <= h * limit) return 0.0;
+    return trial - std::copysign(h * limit, trial);
+}
+
 }  // namespace
 
 Vec3 heap_shift(const HeapCompartment& c, double along, double across) {
-    Vec3 shift = Vec3::Zero();
     if (c.section == HeapSection::box) {
         const auto [x, zx] = wedge_shift(c.length, c.depth, along);
         const auto [y, zy] = wedge_shift(c.width, c.depth, across);
@@ -60,8 +76,7 @@ Vec3 heap_shift(const HeapCompartment& c, double along, double across) {
     const double r = 0.5 * c.width;
     const auto level = geometry::circle_liquid(r, seg.fill, 0.0).centroid;
     const auto tilted = geometry::circle_liquid(r, seg.fill, across).centroid;
-    shift = Vec3(x, tilted.y - level.y, zx + tilted.z - level.z);
-    return shift;
+    return Vec3(x, tilted.y - level.y, zx + tilted.z - level.z);
 }
 
 double max_heap_slope(const HeapCompartment& c, bool along) {
@@ -73,19 +88,6 @@ double max_heap_slope(const HeapCompartment& c, bool along) {
     const double span = along ? c.length : c.width;
     return std::atan(2.0 * std::min(c.depth, c.height - c.depth) / span);
 }
-
-namespace {
-
-/// Linear interpolation of `y` at `x` in the increasing table `xs` (clamped at its ends).
-double interpolate_in(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
-    if (x <= xs.front()) return ys.front();
-    if (x >= xs.back()) return ys.back();
-    const std::size_t k = std::upper_bound(xs.begin(), xs.end(), x) - xs.begin();
-    const double w = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
-    return (1.0 - w) * ys[k - 1] + w * ys[k];
-}
-
-}  // namespace
 
 double ReducedGranularModel::ShiftTable::slope_of(double s) const { return interpolate_in(shift, slope, s); }
 double ReducedGranularModel::ShiftTable::rise_of(double s) const { return interpolate_in(shift, rise, s); }
@@ -134,18 +136,6 @@ Vec3 ReducedGranularModel::displacement(std::size_t k) const {
     const auto& [along, across] = tables_[k];
     return Vec3(b.x.slide + b.x.heap, b.y.slide + b.y.heap, along.rise_of(b.x.heap) + across.rise_of(b.y.heap));
 }
-
-namespace {
-
-/// Coulomb's friction over a sub-step, implicitly: the trial velocity `v + h drive`, brought to
-/// rest if the friction impulse `h limit` can hold it, else reduced by that impulse.
-double coulomb(double v, double drive, double limit, double h) {
-    const double trial = v + h * drive;
-    if (std::abs(trial) <= h * limit) return 0.0;
-    return trial - std::copysign(h * limit, trial);
-}
-
-}  // namespace
 
 void ReducedGranularModel::step_axis(Axis& a, const ShiftTable& table, double drive, double normal,
                                      double clearance, double repose, double h) const {

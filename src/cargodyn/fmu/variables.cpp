@@ -75,7 +75,7 @@ constexpr std::array table{
     calculated(119, "cargo.settled_centre_of_gravity_tank.y", "m", "settled cargo, tank frame"),
     calculated(120, "cargo.settled_centre_of_gravity_tank.z", "m", "settled cargo, tank frame"),
     Variable{vr::particles, "cargo.particles", int32, calculated_parameter, fixed, "", 0.0,
-             "particles of the cargo (0 for a rigid one)"},
+             "particles of the cargo (its settled cargo's for a rigid one, 0 for a reduced one)"},
 };
 
 }  // namespace

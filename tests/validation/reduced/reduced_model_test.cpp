@@ -151,6 +151,29 @@ TEST(ReducedLiquid, SteadyLateralAccelerationTiltsTheSurfaceByAOverG) {
     (void)w;
 }
 
+// Reference: in a circular section the wall pressure acts through the tank axis, so a liquid
+// under a steady lateral acceleration presses on the tank like a load on the axis: no moment
+// about it (the identity of the rollover tests, docs/models/rollover.md). The transverse mode
+// hangs from the axis; its static moment m_1 g/w_1^2 falls short of the liquid's m d (d its
+// centre's depth below the axis) by what the higher modes hold: 1.1 % at h/D = 0.5 (Ritz values).
+// Tolerance: 2 % of the frozen load's moment about the axis.
+TEST(ReducedLiquid, CylinderLiquidPressesThroughTheAxis) {
+    const double r = 0.9, m = 3000.0;
+    SloshCompartment c;
+    c.centre = Vec3(0.0, 0.0, -4.0 * r / (3.0 * pi));  // half full, the axis at the origin
+    c.mass = m;
+    c.across = {circular_cylinder_transverse_mode(r, r, m, g)};
+    c.across[0].damping_ratio = 0.3;
+    ReducedLiquidModel model(twin_of(m, c.centre), {c}, geometry::make_cylinder_tank(r, 1.6, 1, 0.0, 48));
+    const Vec3 a(0.0, 1.0, 0.0);
+    model.advance_to(30.0, accelerating(a));
+    const CargoWrench w = model.advance_to(30.01, accelerating(a));
+    const double frozen = std::abs(c.centre.cross(Vec3(m * (Vec3(0.0, 0.0, -g) - a))).x());
+    EXPECT_LT(std::abs(w.tank.torque.x()), 0.02 * frozen);
+    test::record_measuredf("moment about the axis %.1f N m, %.4f of the frozen load's %.0f N m",
+                           w.tank.torque.x(), std::abs(w.tank.torque.x()) / frozen, frozen);
+}
+
 // Reference: the interface's promise (cargo_model.hpp): a restored state continues bit for bit,
 // and a clone is the same model in the same state.
 TEST(ReducedLiquid, RestoredStateContinuesBitForBit) {
