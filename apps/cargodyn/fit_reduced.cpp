@@ -50,7 +50,7 @@ std::string liquid_comment(const setup::LiquidFit& fit, int modes) {
             if (n < d.theory.size()) {
                 const auto& t = d.theory[n];
                 s += fmt::format("; theory{} {:.4f} Hz, {:.0f} kg, {:.3f} m (ratios {:.4f}, {:.4f})",
-                                 d.theory_extrapolated ? " (extrapolated beyond the Ritz table)" : "",
+                                 d.theory_note.empty() ? "" : " (" + d.theory_note + ")",
                                  t.frequency / (2.0 * std::numbers::pi), t.mass, t.height, f.frequency / t.frequency,
                                  f.mass / t.mass);
             }

@@ -84,6 +84,72 @@ TEST_F(ReducedCli, FitsTheBedToParticleRunsAndRunsWithTheFit) {
     EXPECT_NE(summary.find("\"flowing_fraction\""), std::string::npos) << summary;
 }
 
+/// Water 0.3 m deep in the unit-cube STL (tests/data/stl), SPH at 5 cm (about 2,400 particles),
+/// accelerated to `acceleration` (along x or y, 0.3 m/s^2); `model` and a [cargo.reduced] table vary.
+std::string stl_water(const std::string& name, const std::string& model, const std::string& reduced,
+                      const std::string& acceleration = "[0.3, 0.0, 0.0]") {
+    return R"([run]
+name = ")" + name + R"("
+duration = 4.0
+[tank]
+shape = "stl"
+mesh = ")" + std::string(CARGODYN_SOURCE_DIR) + R"(/tests/data/stl/cube_ascii.stl"
+[cargo]
+model = ")" + model + R"("
+fill_fraction = 0.3
+[cargo.liquid]
+spacing = 0.05
+speed_of_sound = 5.0
+)" + reduced + R"(
+[settling]
+max_time = 0.3
+min_time = 0.1
+[motion]
+kind = "constant_acceleration"
+acceleration = )" + acceleration + R"(
+ramp_time = 0.1
+[output]
+frames_per_second = 0.0
+samples_per_second = 100.0
+figures = false
+)";
+}
+
+// An STL tank has no sloshing theory: the reduced liquid needs a fit, which starts from the box of
+// the compartment's bounds. Reference: that box's first mode, w^2 = g (pi/L) tanh(pi h/L) (0.758 Hz
+// for L = 1 m, h = 0.3 m); tolerance 10 %: six particle layers resolve the mode that well.
+TEST_F(ReducedCli, AnStlTanksLiquidIsFittedAndRunsWithTheFit) {
+    testing_support::CliResult r;
+    for (const auto& [name, a] : {std::pair{"along", "[0.3, 0.0, 0.0]"}, std::pair{"across", "[0.0, 0.3, 0.0]"}}) {
+        const auto particles = write(std::string(name) + ".toml", stl_water(name, "liquid", "", a));
+        r = run_cli("run -q " + particles.string() + " -o " + (dir_ / name).string());
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+
+    const auto no_fit = write("stl_reduced.toml", stl_water("stl_reduced", "reduced", ""));
+    r = run_cli("run -q " + no_fit.string() + " -o " + (dir_ / "no_fit").string());
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.output.find("an STL tank has no sloshing theory"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "no_fit"));
+
+    const auto fitted = dir_ / "stl_fit.toml";
+    r = run_cli("fit-reduced --modes 1 " + (dir_ / "along").string() + " " + (dir_ / "across").string() + " -o " +
+                fitted.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string text = read_file(fitted);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(text, m, std::regex("the box of its bounds, no theory\\) [0-9.]+ Hz, [0-9.]+ kg, "
+                                                      "[-0-9.]+ m \\(ratios ([0-9.]+), ([0-9.]+)\\)")))
+        << text;
+    EXPECT_NEAR(std::stod(m[1]), 1.0, 0.10) << text;
+
+    const auto with_fit = write("stl_fitted.toml", stl_water("stl_fitted", "reduced",
+                                                             "[cargo.reduced]\nparameters = \"" + fitted.string() + "\"\n"));
+    r = run_cli("run -q " + with_fit.string() + " -o " + (dir_ / "with_fit").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(read_file(dir_ / "with_fit" / "summary.json").find("\"reduced liquid\""), std::string::npos);
+}
+
 // Bad input: a key of the other kind of reduced cargo, a fitted file of a liquid for a granulate,
 // a run folder that is not a prescribed-motion run; each message names what was expected.
 TEST_F(ReducedCli, BadInputGetsAMessageNamingTheKey) {

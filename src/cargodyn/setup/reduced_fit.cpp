@@ -318,7 +318,12 @@ LiquidFit fit_liquid(const std::vector<FitRun>& runs, int modes) {
         // the theory's modes of one compartment, their masses as the whole tank's
         d.theory = axis == 0 ? theory.front().along : theory.front().across;
         for (auto& m : d.theory) m.mass *= twin.mass / theory.front().mass;
-        d.theory_extrapolated = extrapolated && axis == 1;
+        if (runs.front().scenario.tank.shape == scenario::TankShape::stl)
+            d.theory_note = "the box of its bounds, no theory";
+        else if (extrapolated && axis == 1)
+            d.theory_note = "extrapolated beyond the Ritz table";
+        else if (runs.front().scenario.tank.shape == scenario::TankShape::cylinder && axis == 0)
+            d.theory_note = "the equivalent-depth rectangle, an approximation";
         std::vector<double> initial;
         for (const auto& m : d.theory) initial.push_back(m.frequency);
         // a mode the runs do not excite (a negative or indistinct mass) leaves the fit with one

@@ -21,7 +21,9 @@ struct FittedDirection {
     std::string direction;                     ///< "along" or "across"
     std::vector<cargo::SloshMode> fitted;      ///< the whole tank's modes
     std::vector<cargo::SloshMode> theory;      ///< compartment 1's theory, scaled to the tank
-    bool theory_extrapolated = false;          ///< beyond the cylinder's Ritz table
+    /// What the theory is where there is none: "" (theory), "extrapolated beyond the Ritz table"
+    /// (a cylinder filled beyond h/D 0.2-0.8), "the box of its bounds, no theory" (an STL tank)
+    std::string theory_note;
     std::string note;                          ///< why fewer modes than asked, if so
     double force_residual = 0.0;               ///< RMS(residual) / RMS(sloshing force) [-]
     double moment_residual = 0.0;              ///< the same for the moment [-]

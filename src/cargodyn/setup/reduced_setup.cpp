@@ -128,6 +128,13 @@ std::vector<cargo::SloshCompartment> slosh_compartments(const Scenario& s, const
                                             r.damping_ratio);
                 break;
             case TankShape::stl:
+                if (extrapolate) {  // a fit's start only: the rectangle of the compartment's bounds
+                    if (!fitted_along)
+                        c.along = cargo::rectangular_tank_modes(sec.length, depth, c.mass, r.modes, g);
+                    if (!fitted_across)
+                        c.across = cargo::rectangular_tank_modes(sec.width, depth, c.mass, r.modes, g);
+                    break;
+                }
                 throw ScenarioError(fmt::format(
                     "{}: [cargo.reduced] an STL tank has no sloshing theory; compartment {} needs its modes "
                     "along and across from a fitted file ('parameters', made by cargodyn fit-reduced)",

@@ -28,7 +28,8 @@ std::vector<CompartmentShare> compartment_shares(const cargo::CargoModel& settle
 /// The liquid's compartments with their modes: theory for a box or a cylinder, the fitted
 /// file's where it has them. Throws ScenarioError where neither gives a direction's modes (an
 /// STL tank without a fit, a cylinder filled beyond the Ritz table).
-/// `extrapolate`: a fit's starting guess, the cylinder's table extended beyond h/D 0.2-0.8.
+/// `extrapolate`: a fit's starting guess, the cylinder's table extended beyond h/D 0.2-0.8 and an
+/// STL compartment taken as the box of its bounds (its depth from the settled centre).
 std::vector<cargo::SloshCompartment> slosh_compartments(const scenario::Scenario& s,
                                                         const cargo::CargoModel& settled, bool extrapolate = false);
 
