@@ -61,6 +61,27 @@ figures = false
 csv_precision = 17  # every bit: the TCP run is compared with the in-process one as text
 )");
     }
+
+    /// The run of `model` through `cargodyn serve` and transport = "tcp" against the same run in
+    /// process: raw IEEE doubles over the wire and the same model on both sides give identical files.
+    void expect_tcp_equals_in_process(const std::string& model) const {
+        const auto in_process = dir_ / (model + "_in_process");
+        ASSERT_EQ(run_cli("run -q " + scenario("coupled", model).string() + " -o " + in_process.string()).exit_code, 0);
+
+        // the server on a free port; its first log line names it
+        const auto log = dir_ / (model + "_serve.log");
+        const auto served = scenario("served", model);
+        const std::string port = start_server(served.string() + " --max-sessions 1", log);
+        ASSERT_FALSE(port.empty());
+
+        const auto tcp = dir_ / (model + "_tcp");
+        const auto r = run_cli("run -q " + scenario("coupled", model, "transport = \"tcp\"\nport = " + port).string() +
+                               " -o " + tcp.string());
+        ASSERT_EQ(r.exit_code, 0) << r.output << read_file(log);
+        EXPECT_EQ(read_file(tcp / "cargo_wrench.csv"), read_file(in_process / "cargo_wrench.csv"));
+        EXPECT_EQ(read_file(tcp / "timeseries.csv"), read_file(in_process / "timeseries.csv"));
+        EXPECT_NE(read_file(tcp / "cosim.json").find("\"transport\": \"tcp\""), std::string::npos);
+    }
 };
 
 TEST_F(CoupledCli, RunWritesEveryResultAndCachesTheSettledState) {
@@ -100,25 +121,10 @@ TEST_F(CoupledCli, RunWritesEveryResultAndCachesTheSettledState) {
     EXPECT_EQ(checked, 599);
 }
 
-TEST_F(CoupledCli, TcpRunEqualsTheInProcessRunBitForBit) {
-    const auto in_process = dir_ / "in_process";
-    ASSERT_EQ(run_cli("run -q " + scenario("coupled").string() + " -o " + in_process.string()).exit_code, 0);
+TEST_F(CoupledCli, TcpRunEqualsTheInProcessRunBitForBit) { expect_tcp_equals_in_process("granular"); }
 
-    // the server on a free port; its first log line names it
-    const auto log = dir_ / "serve.log";
-    const auto served = scenario("served");
-    const std::string port = start_server(served.string() + " --max-sessions 1", log);
-    ASSERT_FALSE(port.empty());
-
-    const auto tcp = dir_ / "tcp";
-    const auto r = run_cli("run -q " + scenario("coupled", "granular", "transport = \"tcp\"\nport = " + port).string() +
-                           " -o " + tcp.string());
-    ASSERT_EQ(r.exit_code, 0) << r.output << read_file(log);
-    // raw IEEE doubles over the wire and the same model on both sides: identical files
-    EXPECT_EQ(read_file(tcp / "cargo_wrench.csv"), read_file(in_process / "cargo_wrench.csv"));
-    EXPECT_EQ(read_file(tcp / "timeseries.csv"), read_file(in_process / "timeseries.csv"));
-    EXPECT_NE(read_file(tcp / "cosim.json").find("\"transport\": \"tcp\""), std::string::npos);
-}
+// the reduced cargo (docs/models/reduced_cargo.md) behind the same server, with no change to it
+TEST_F(CoupledCli, TcpRunOfAReducedCargoEqualsTheInProcessRunBitForBit) { expect_tcp_equals_in_process("reduced"); }
 
 TEST_F(CoupledCli, CompareOverlaysRunsAndTabulatesThem) {
     const auto a = dir_ / "granular", b = dir_ / "rigid";
