@@ -1,12 +1,12 @@
 // The common frame of the reduced cargo models (equivalent mechanical models of a liquid or a
 // granular bed, docs/models/reduced_cargo.md): the cargo is its rigid twin (the settled cargo's
 // mass, centre of gravity and inertia, welded to the tank) plus a few moving elements per
-// compartment (spring-masses, a sliding bed, a shifting heap) whose wrench on the tank beyond the
+// compartment (spring-masses, a sliding bed, a flowing heap) whose wrench on the tank beyond the
 // twin's is added. The twin's part is bit for bit the wrench the coupler subtracts, so a coupled
-// run exchanges exactly the elements' part; and at rest, or with every element at its rest
-// position, the model is the rigid twin.
+// run exchanges exactly the elements' part; and at rest the model is the rigid twin.
 //
-// A derived model says how its elements move (step) and what they add to the wrench (extra);
+// A derived model says how its elements move (step) and what they add to the wrench
+// (extra_wrench);
 // this class sub-steps the span of an advance, averages the wrench over it (the trapezoidal rule
 // on the sub-steps) and saves and restores the state.
 #pragma once
@@ -66,8 +66,6 @@ protected:
     virtual void set_element_state(std::span<const double> state) = 0;
     /// The model's own fields of summary.json ("reduced" block).
     virtual void add_model_summary(io::JsonValue& /*reduced*/) const {}
-
-    const Vec3& gravity_world() const { return gravity_world_; }
 
 private:
     /// The elements' mean extra wrench from time() to t_end, tank and world axes; does not move
