@@ -4,29 +4,17 @@
 #include "commands.hpp"
 
 #include "cargodyn/core/error.hpp"
+#include "cargodyn/io/run_directory.hpp"
 #include "cargodyn/scenario/reduced_tables.hpp"
 #include "cargodyn/setup/reduced_fit.hpp"
 
 #include <fmt/core.h>
 
-#include <fstream>
 #include <numbers>
-#include <unistd.h>
 
 namespace cargodyn::app {
 
 namespace {
-
-/// Write `text` to `file` whole or not at all (a temporary beside it, renamed).
-void write_atomically(const std::filesystem::path& file, const std::string& text) {
-    const auto temporary = std::filesystem::path(file.string() + ".tmp-" + std::to_string(::getpid()));
-    {
-        std::ofstream out(temporary);
-        out << text;
-        if (!out) throw IoError(fmt::format("{}: cannot be written", file.string()));
-    }
-    std::filesystem::rename(temporary, file);
-}
 
 std::string runs_comment(const std::vector<std::filesystem::path>& dirs) {
     std::string s;
@@ -83,7 +71,7 @@ int fit_reduced(const std::vector<std::filesystem::path>& run_dirs, const std::f
             fit.residual_before, fit.residual_after, fit.evaluations, runs_comment(run_dirs));
         text = scenario::fitted_file_text(comment, fit.parameters);
     }
-    write_atomically(out, text);
+    io::write_file_atomically(out, [&](std::ostream& file) { file << text; });
     if (!options.quiet) fmt::print("{}fitted model in {}\n", text, out.string());
     return 0;
 }
