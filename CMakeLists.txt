@@ -122,22 +122,27 @@ foreach(version 3 2)
   set_target_properties(cargodyn_cargo_fmi${version} PROPERTIES BUILD_RPATH "\$ORIGIN")
 endforeach()
 
-add_executable(cargodyn ${PROJECT_SOURCE_DIR}/apps/cargodyn/main.cpp)
+# the program's subcommands as a library (apps/cargodyn but main.cpp), which the program and the
+# Python module (python/) both call
 file(GLOB app_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/cargodyn/*.cpp)
+list(FILTER app_sources EXCLUDE REGEX "/main\\.cpp$")
 # the version and the commit the program is built from, refreshed at every build
 set(version_source ${CMAKE_BINARY_DIR}/generated/version.cpp)
 add_custom_target(cargodyn_version
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${version_source}
           -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
   BYPRODUCTS ${version_source})
-target_sources(cargodyn PRIVATE ${app_sources} ${version_source})
-target_include_directories(cargodyn PRIVATE ${PROJECT_SOURCE_DIR}/apps/cargodyn)
-add_dependencies(cargodyn cargodyn_version)
-target_link_libraries(cargodyn PRIVATE cargodyn_setup cargodyn_fmu CLI11::CLI11)
+add_library(cargodyn_app STATIC ${app_sources} ${version_source})
+target_include_directories(cargodyn_app PUBLIC ${PROJECT_SOURCE_DIR}/apps/cargodyn)
+add_dependencies(cargodyn_app cargodyn_version)
+target_link_libraries(cargodyn_app PUBLIC cargodyn_setup cargodyn_fmu)
+target_compile_definitions(cargodyn_app PRIVATE
+  CARGODYN_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+
+add_executable(cargodyn ${PROJECT_SOURCE_DIR}/apps/cargodyn/main.cpp)
+target_link_libraries(cargodyn PRIVATE cargodyn_app CLI11::CLI11)
 # `cargodyn fmu` packs these; they sit in lib/cargodyn beside the program (fmu_binary_dir)
 add_dependencies(cargodyn cargodyn_cargo_fmi3 cargodyn_cargo_fmi2)
-target_compile_definitions(cargodyn PRIVATE
-  CARGODYN_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
 enable_testing()
 add_subdirectory(tests)
@@ -145,4 +150,7 @@ add_subdirectory(bench)
 
 # The vehicle side (MuJoCo truck, tyres, driver, manoeuvres): its libraries and tests.
 include(${PROJECT_SOURCE_DIR}/cmake/vehicle.cmake)
-target_link_libraries(cargodyn PRIVATE cargodyn_vehicle_scenario cargodyn_cosim)
+target_link_libraries(cargodyn_app PUBLIC cargodyn_vehicle_scenario cargodyn_cosim)
+
+# The Python module (python/): the scenario, the runs and the studies from Python.
+add_subdirectory(python)

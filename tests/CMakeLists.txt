@@ -100,3 +100,13 @@ add_test(NAME ValidationTable.PageNamesTheTestsAndEveryTestRecordsItsFigure
                  --build ${CMAKE_BINARY_DIR})
 set_tests_properties(ValidationTable.PageNamesTheTestsAndEveryTestRecordsItsFigure
                      PROPERTIES LABELS validation)
+
+# The Python package (python/): the API against the program, the studies on the local pool (with
+# the report in headless Chromium) and on a Dask scheduler with two workers on loopback; Debian's
+# python3, the package from the build tree
+foreach(suite api study study_dask)
+  add_test(NAME Python.${suite} COMMAND /usr/bin/python3 -m unittest -v test_${suite}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.${suite} PROPERTIES LABELS integration TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CARGODYN_BUILD_DIR=${CMAKE_BINARY_DIR};OMP_NUM_THREADS=1")
+endforeach()

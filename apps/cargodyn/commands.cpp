@@ -20,15 +20,19 @@
 
 namespace cargodyn::app {
 
-namespace {
-
-scenario::Scenario load(const std::filesystem::path& file, const CommonOptions& options) {
-    auto s = scenario::load_scenario(file);
+void use_threads(scenario::Scenario& s, const CommonOptions& options) {
     if (options.threads > 0) s.run.threads = options.threads;
     if (s.run.threads > 0) omp_set_num_threads(s.run.threads);
     s.run.threads = omp_get_max_threads();
+}
+
+scenario::Scenario load(const std::filesystem::path& file, const CommonOptions& options) {
+    auto s = scenario::load_scenario(file);
+    use_threads(s, options);
     return s;
 }
+
+namespace {
 
 void require_cargo_run(const scenario::Scenario& s) {
     if (s.has_vehicle && !s.has_cargo)
@@ -57,10 +61,9 @@ void in_run_directory(const scenario::Scenario& s, const std::filesystem::path& 
 
 }  // namespace
 
-int check(const std::filesystem::path& file, const CommonOptions& options) {
+std::string check_report(const scenario::Scenario& s) {
     // everything a run reads, the files the scenario names included, so that a scenario that
     // passes does not fail on its input later
-    const auto s = load(file, options);
     std::string warnings;
     if (s.has_cargo) {
         setup::make_tank(s);  // the mesh must be closed and oriented
@@ -72,19 +75,26 @@ int check(const std::filesystem::path& file, const CommonOptions& options) {
                                         "it is used as it is\n",
                                         s.cargo.checkpoint->string(), differences);
     }
-    fmt::print("{}: ok\n{}{}\n", file.string(), warnings, scenario::describe(s));
+    return fmt::format("{}: ok\n{}{}\n", s.file.string(), warnings, scenario::describe(s));
+}
+
+int check(const std::filesystem::path& file, const CommonOptions& options) {
+    fmt::print("{}", check_report(load(file, options)));
     return 0;
 }
 
-int settle(const std::filesystem::path& file, const std::filesystem::path& out,
-           const CommonOptions& options) {
-    const auto s = load(file, options);
+void settle(const scenario::Scenario& s, const std::filesystem::path& out, const CommonOptions& options) {
     require_cargo_run(s);
     in_run_directory(s, out, [&](io::RunDirectory& dir) {
         auto settled = setup::make_settled_cargo(s, options.quiet);
         write_settled_state(s, settled, dir);
     });
     if (!options.quiet) fmt::print("settled state written to {}/settled.ckpt\n", out.string());
+}
+
+int settle(const std::filesystem::path& file, const std::filesystem::path& out,
+           const CommonOptions& options) {
+    settle(load(file, options), out, options);
     return 0;
 }
 
@@ -125,13 +135,17 @@ int fmu(const std::filesystem::path& file, const std::filesystem::path& out, int
 
 int run(const std::filesystem::path& file, const std::filesystem::path& out,
         const CommonOptions& options) {
-    const auto s = load(file, options);
+    run(load(file, options), out, options);
+    return 0;
+}
+
+void run(const scenario::Scenario& s, const std::filesystem::path& out, const CommonOptions& options) {
     if (s.has_vehicle && !s.has_cargo) {  // the truck alone, with its rigid cargo
         in_run_directory(s, out, [&](io::RunDirectory& dir) {
             scenario::run_vehicle_scenario(*s.vehicle, dir.temporary(), options.quiet, provenance_json(s));
         });
         if (!options.quiet) fmt::print("results in {}\n", out.string());
-        return 0;
+        return;
     }
     if (s.has_vehicle) {  // the truck with its cargo, whichever model it is
         CoupledReport coupled;
@@ -140,7 +154,7 @@ int run(const std::filesystem::path& file, const std::filesystem::path& out,
             fmt::print("{} exchange intervals in {:.1f} s (cargo {:.1f} s, coupling {:.2f} s); results in {}\n",
                        coupled.intervals, coupled.wall_seconds, coupled.cargo_seconds,
                        coupled.coupling_seconds, out.string());
-        return 0;
+        return;
     }
     if (!s.motion)
         throw ScenarioError(fmt::format("{}: nothing to run: the scenario has neither [motion] nor [vehicle] "
@@ -163,7 +177,6 @@ int run(const std::filesystem::path& file, const std::filesystem::path& out,
                    out.string());
     else if (!options.quiet)
         fmt::print("{} steps in {:.3f} s; results in {}\n", report.steps, report.wall_seconds, out.string());
-    return 0;
 }
 
 int report(const std::vector<std::filesystem::path>& run_dirs, const CommonOptions& options) {

@@ -1,4 +1,4 @@
-// cargodyn command-line program: check, settle, run, serve, fmu, compare, report, fit-reduced.
+// cargodyn command-line program: check, settle, run, serve, fmu, compare, report, fit-reduced, study.
 #include "commands.hpp"
 #include "provenance.hpp"
 #include "coupled_run.hpp"
@@ -67,10 +67,23 @@ int main(int argc, char** argv) {
     fit->add_option("-o,--output", out, "the fitted-model file to write (TOML)")->required();
     fit->add_option("--modes", modes, "liquid: modes per direction (default 2)")->check(CLI::Range(1, 5));
 
+    app::StudyOptions study_options;
+    auto* study = cli.add_subcommand("study", "run a study: a scenario's keys varied over many runs, on a local pool "
+                                              "or a Dask cluster (docs/studies.md)");
+    study->add_option("study", study_options.study, "study TOML file")->required();
+    study->add_option("-o,--output", study_options.out, "the study's folder (created, or resumed)")->required();
+    study->add_option("--workers", study_options.workers, "local pool size (default: the CPU count)")
+        ->check(CLI::Range(1, 4096));
+    study->add_option("--scheduler", study_options.scheduler, "a Dask scheduler, tcp://HOST:8786, instead of the pool")
+        ->excludes("--workers");
+    study->add_flag("--retry-failed", study_options.retry_failed, "rerun the variants that failed before");
+
     for (auto* sub : {check, settle, run, serve, fmu, compare, report, fit}) {
         sub->add_flag("-q,--quiet", common.quiet, "no progress output");
         sub->add_option("-j,--threads", common.threads, "OpenMP threads");
     }
+
+    study->add_flag("-q,--quiet", common.quiet, "no progress output");
 
     CLI11_PARSE(cli, argc, argv);
     try {
@@ -82,6 +95,7 @@ int main(int argc, char** argv) {
         if (*compare) return app::compare(run_dirs, out, common);
         if (*report) return app::report(run_dirs, common);
         if (*fit) return app::fit_reduced(run_dirs, out, modes, common);
+        if (*study) return app::study(study_options, common);
     } catch (const Error& e) {
         fmt::print(stderr, "cargodyn: error: {}\n", e.what());
         return e.exit_code();

@@ -20,7 +20,8 @@ std::string host_name() {
 
 /// The scenario file and every file it names, in the order of its tables.
 std::vector<std::filesystem::path> named_files(const scenario::Scenario& s) {
-    std::vector<std::filesystem::path> files = {s.file};
+    std::vector<std::filesystem::path> files;
+    if (!s.overridden) files.push_back(s.file);
     if (s.has_cargo && s.tank.shape == scenario::TankShape::stl) files.push_back(s.tank.mesh);
     if (s.has_cargo && s.cargo.checkpoint) files.push_back(*s.cargo.checkpoint);
     if (s.motion && s.motion->kind == scenario::MotionKind::table) files.push_back(s.motion->table);
@@ -58,6 +59,8 @@ io::JsonValue provenance(const scenario::Scenario& s) {
     for (const auto& f : named_files(s))
         files[std::filesystem::absolute(f).string()] = fmt::format("{:016x}", file_hash(f));
     o["files"] = std::move(files);
+    // a changed scenario is recorded as the text that ran (scenario.resolved.toml)
+    if (s.overridden) o["overridden_from"] = std::filesystem::absolute(s.file).string();
     return o;
 }
 

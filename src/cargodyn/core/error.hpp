@@ -43,6 +43,14 @@ public:
     int exit_code() const override { return 5; }
 };
 
+/// The caller asked a long run to stop (Ctrl-C in the Python module, through the hook of
+/// set_interrupt_check): not a failure, so no partial result is kept.
+class Interrupted : public Error {
+public:
+    using Error::Error;
+    int exit_code() const override { return 130; }
+};
+
 /// A tank mesh is not a closed, consistently oriented surface.
 class GeometryError : public Error {
 public:

@@ -8,6 +8,14 @@
 
 namespace cargodyn {
 
+namespace {
+thread_local std::function<void()> interrupt_check;
+}
+
+std::function<void()> set_interrupt_check(std::function<void()> check) {
+    return std::exchange(interrupt_check, std::move(check));
+}
+
 Progress::Progress(std::string label, double total, bool quiet, double delay)
     : label_(std::move(label)), total_(total), quiet_(quiet), delay_(delay),
       start_(Clock::now()), last_print_(start_) {}
@@ -15,6 +23,7 @@ Progress::Progress(std::string label, double total, bool quiet, double delay)
 Progress::~Progress() { finish(); }
 
 void Progress::update(double done) {
+    if (interrupt_check) interrupt_check();
     if (quiet_ || finished_) return;
     const auto now = Clock::now();
     const double elapsed = std::chrono::duration<double>(now - start_).count();

@@ -2,9 +2,15 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 namespace cargodyn {
+
+/// A check every Progress::update on this thread calls first, quiet or not, so that the caller of a
+/// long run can stop it: the check throws (Interrupted) to stop. The Python module installs one
+/// that looks for Ctrl-C; empty (the default) does nothing. Returns the check it replaced.
+std::function<void()> set_interrupt_check(std::function<void()> check);
 
 /// Prints "label  42.0 %  t = 0.84 / 2.00 s  elapsed 12 s  ETA 17 s" at most twice a second,
 /// starting only after the run has taken more than `delay` seconds (short runs stay quiet).

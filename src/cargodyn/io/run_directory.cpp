@@ -9,6 +9,7 @@
 #include <fstream>
 #include <cerrno>
 #include <csignal>
+#include <fstream>
 #include <unistd.h>
 
 namespace cargodyn::io {
@@ -65,6 +66,19 @@ RunDirectory::RunDirectory(fs::path target, bool overwrite)
                                   temporary_.string(), ec ? ec.message() : "it exists"));
 }
 
+namespace {
+/// Whether process `pid` may still write: it exists and is not a zombie (killed, not yet reaped
+/// by its parent: a Dask nanny or a test that started it).
+bool may_still_write(long pid) {
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return false;
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string line;
+    if (!std::getline(stat, line)) return true;  // no /proc: assume it runs
+    const auto close = line.rfind(')');         // "pid (name) state ...": the name may hold spaces
+    return close == std::string::npos || close + 2 >= line.size() || line[close + 2] != 'Z';
+}
+}  // namespace
+
 void RunDirectory::remove_abandoned_temporaries() const {
     // "<target>.tmp-<pid>" of a run that was killed (SIGKILL, power loss): its process is gone,
     // so nothing will commit it; a live process's folder is another run's and is left alone
@@ -77,7 +91,7 @@ void RunDirectory::remove_abandoned_temporaries() const {
         const std::string digits = name.substr(prefix.size());
         if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
         const long pid = std::stol(digits);
-        if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+        if (pid == ::getpid() || may_still_write(pid)) continue;
         std::error_code remove_ec;
         fs::remove_all(entry.path(), remove_ec);
     }

@@ -20,8 +20,8 @@ namespace cargodyn::io {
 class RunDirectory {
   public:
     /// Create the temporary folder (and the target's parent folders), first removing the
-    /// temporary folders of the same target whose process is gone (a run killed outright leaves
-    /// its `<target>.tmp-<pid>`). Throws IoError when the target exists and `overwrite` is
+    /// temporary folders of the same target whose process is gone or a zombie (a run killed
+    /// outright leaves its `<target>.tmp-<pid>`). Throws IoError when the target exists and `overwrite` is
     /// false, or when the temporary folder cannot be created.
     explicit RunDirectory(std::filesystem::path target, bool overwrite = false);
     /// Removes the temporary folder and everything in it unless commit() succeeded.

@@ -378,10 +378,11 @@ void check_top_level(const toml::table& root, const std::filesystem::path& file)
 
 }  // namespace
 
-Scenario load_scenario(const std::filesystem::path& file) {
+Scenario load_scenario(const std::filesystem::path& file) { return load_scenario(parse_toml_file(file), file); }
+
+Scenario load_scenario(const toml::table& root, const std::filesystem::path& file) {
     Scenario s;
     s.file = file;
-    const toml::table root = parse_toml_file(file);
     check_top_level(root, file);
     TableReader top(root, file, "");
 

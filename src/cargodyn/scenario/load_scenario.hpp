@@ -6,6 +6,8 @@
 
 #include "cargodyn/scenario/scenario.hpp"
 
+#include <toml++/toml.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -25,5 +27,10 @@ inline const std::vector<std::string> deferred_tables = {"vehicle", "manoeuvre",
 /// in it are resolved against the folder of `file`; referenced files (tank mesh, motion table,
 /// vehicle file) must exist. Throws ScenarioError.
 Scenario load_scenario(const std::filesystem::path& file);
+
+/// The same from a parsed document (a file changed by overrides: Python's Scenario.set, a
+/// study's variant); `file` names it in messages and anchors its relative paths. Nodes an
+/// override set have no line: messages then say "FILE (as overridden)".
+Scenario load_scenario(const toml::table& root, const std::filesystem::path& file);
 
 }  // namespace cargodyn::scenario

@@ -162,6 +162,9 @@ struct MotionConfig {
 
 struct Scenario {
     std::filesystem::path file;   ///< the scenario file itself
+    /// Changed after it was read (Python's Scenario.set): `file` then anchors its relative paths
+    /// but is not what runs; scenario.resolved.toml is.
+    bool overridden = false;
     RunConfig run;
     TankConfig tank;
     CargoConfig cargo;

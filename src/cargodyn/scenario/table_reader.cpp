@@ -43,10 +43,16 @@ std::string TableReader::qualified(const std::string& key) const {
     return name_.empty() ? key : name_ + "." + key;
 }
 
+namespace {
+/// "file:line"; a node set by an override (Python's Scenario.set, a study's variant) has no line.
+std::string location(const std::filesystem::path& file, toml::source_index line) {
+    return line > 0 ? fmt::format("{}:{}", file.string(), line) : fmt::format("{} (as overridden)", file.string());
+}
+}  // namespace
+
 std::string TableReader::where(const std::string& key) const {
     const toml::node* n = table_->get(key);
-    const auto line = n ? n->source().begin.line : table_->source().begin.line;
-    return fmt::format("{}:{}", file_.string(), line);
+    return location(file_, n ? n->source().begin.line : table_->source().begin.line);
 }
 
 void TableReader::fail(const std::string& key, const std::string& expected,
@@ -56,8 +62,8 @@ void TableReader::fail(const std::string& key, const std::string& expected,
 }
 
 void TableReader::fail_table(const std::string& message) const {
-    throw ScenarioError(fmt::format("{}:{}: table [{}]: {}", file_.string(),
-                                    table_->source().begin.line, name_, message));
+    throw ScenarioError(fmt::format("{}: table [{}]: {}", location(file_, table_->source().begin.line), name_,
+                                    message));
 }
 
 namespace {
@@ -91,9 +97,8 @@ void TableReader::fail_missing(const std::string& key, const std::string& expect
     for (const auto& [k, v] : *table_) {
         const std::string present(k.str());
         if (used_.count(present) || !alike(present, key)) continue;
-        throw ScenarioError(fmt::format("{}:{}: unknown key '{}' in [{}] (did you mean '{}'?)",
-                                        file_.string(), v.source().begin.line,
-                                        qualified(present),
+        throw ScenarioError(fmt::format("{}: unknown key '{}' in [{}] (did you mean '{}'?)",
+                                        location(file_, v.source().begin.line), qualified(present),
                                         name_.empty() ? "top level" : name_, key));
     }
     fail(key, expected, "nothing (the key is required)");
@@ -247,8 +252,8 @@ void TableReader::finish() const {
         std::string hint = "misspelt, or not valid here";
         for (const auto& known : used_)
             if (alike(key, known)) hint = fmt::format("did you mean '{}'?", known);
-        throw ScenarioError(fmt::format("{}:{}: unknown key '{}' in [{}] ({})", file_.string(),
-                                        v.source().begin.line, qualified(key),
+        throw ScenarioError(fmt::format("{}: unknown key '{}' in [{}] ({})", location(file_, v.source().begin.line),
+                                        qualified(key),
                                         name_.empty() ? "top level" : name_, hint));
     }
 }

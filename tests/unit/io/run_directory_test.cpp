@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace cargodyn::io {
@@ -155,4 +156,27 @@ TEST_F(RunDirectoryTest, AtomicFileWriteLeavesNoTemporaryOnFailure) {
 }
 
 }  // namespace
+
+// A run killed outright whose parent has not reaped it yet (a Dask nanny, a test) is a zombie: it
+// can no longer write, so its temporary folder is abandoned like that of a process that is gone
+TEST_F(RunDirectoryTest, TheTemporaryFolderOfAZombieIsRemoved) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) ::_exit(0);
+    // not reaped: wait until the child has exited and is a zombie
+    const fs::path stat = "/proc/" + std::to_string(child) + "/stat";
+    for (int k = 0; k < 200 && read_text(stat).find(") Z ") == std::string::npos; ++k) usleep(10000);
+    ASSERT_NE(read_text(stat).find(") Z "), std::string::npos) << read_text(stat);
+    const fs::path target = root_ / "out";
+    const fs::path abandoned = target.string() + ".tmp-" + std::to_string(child);
+    fs::create_directories(abandoned);
+    {
+        RunDirectory dir(target);
+        EXPECT_FALSE(fs::exists(abandoned));
+        dir.commit();
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+}
+
 }  // namespace cargodyn::io
