@@ -62,6 +62,10 @@ endfunction()
 set(io_base_files csv_writer json_writer run_directory vtk_writer)
 set(toml_files table_reader)
 cargodyn_library(cargodyn_core core DEPS Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)
+include(GNUInstallDirs)
+target_compile_definitions(cargodyn_core PRIVATE
+  CARGODYN_SOURCE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
+  CARGODYN_INSTALLED_TOOLS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/cargodyn/tools")
 cargodyn_library(cargodyn_io_base io FILES ${io_base_files} DEPS cargodyn_core)
 # io_base needs only core; vtk_writer takes plain spans
 cargodyn_library(cargodyn_toml scenario FILES ${toml_files} DEPS cargodyn_core PkgConfig::TOMLPP)
@@ -136,8 +140,6 @@ add_library(cargodyn_app STATIC ${app_sources} ${version_source})
 target_include_directories(cargodyn_app PUBLIC ${PROJECT_SOURCE_DIR}/apps/cargodyn)
 add_dependencies(cargodyn_app cargodyn_version)
 target_link_libraries(cargodyn_app PUBLIC cargodyn_setup cargodyn_fmu)
-target_compile_definitions(cargodyn_app PRIVATE
-  CARGODYN_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
 add_executable(cargodyn ${PROJECT_SOURCE_DIR}/apps/cargodyn/main.cpp)
 target_link_libraries(cargodyn PRIVATE cargodyn_app CLI11::CLI11)
@@ -154,3 +156,10 @@ target_link_libraries(cargodyn_app PUBLIC cargodyn_vehicle_scenario cargodyn_cos
 
 # The Python module (python/): the scenario, the runs and the studies from Python.
 add_subdirectory(python)
+
+# `make install`: the program with the FMU binaries where it looks for them (../lib/cargodyn), the
+# figure scripts (share/cargodyn/tools, tools_dir()), and the Python package (python/CMakeLists.txt)
+install(TARGETS cargodyn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS cargodyn_cargo_fmi3 cargodyn_cargo_fmi2 LIBRARY DESTINATION lib/cargodyn)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cargodyn/tools
+        FILES_MATCHING PATTERN "*.py")

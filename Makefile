@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test bench validate validation-table paper rollover reduced clean
+.PHONY: all deps configure build install demo test bench validate validation-table paper rollover reduced studies clean
 
 all: build
 
@@ -15,6 +15,12 @@ configure: deps
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
+
+# the program, the FMU binaries, the figure scripts and the Python package under PREFIX (default
+# /usr/local, where Debian's python3 finds the package: docs/python.md)
+PREFIX ?= /usr/local
+install: build
+	@cmake --install $(BUILD) --prefix $(PREFIX)
 
 # The demo: a truck braking at load case 3 with sloshing granulate, then with its rigid twin, and
 # the two overlaid (results/demo_compare/braking.png).
@@ -54,6 +60,12 @@ rollover: build
 # reruns the fit runs of scenarios/fit/ and refits models/reduced/
 reduced: build
 	@bash scripts/run-reduced-comparison $(BUILD) $(if $(REFIT),--refit)
+
+# the quick studies of docs/results.md ("Studies"): studies/quick/ into results/studies/ (minutes);
+# STUDY=studies/braking_fill_level.toml runs one of the particle studies (hours)
+studies: build
+	@for f in $(or $(STUDY),studies/quick/*.toml); do \
+	  $(BUILD)/cargodyn study $$f -o results/studies/$$(basename $$f .toml) --workers $(JOBS) || exit 1; done
 
 clean:
 	@rm -rf $(BUILD)

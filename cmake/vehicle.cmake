@@ -17,8 +17,6 @@ file(GLOB vehicle_scenario_sources CONFIGURE_DEPENDS
 add_library(cargodyn_vehicle_scenario STATIC ${vehicle_scenario_sources})
 target_include_directories(cargodyn_vehicle_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(cargodyn_vehicle_scenario PUBLIC cargodyn_toml cargodyn_vehicle)
-target_compile_definitions(cargodyn_vehicle_scenario PRIVATE
-  CARGODYN_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
 # a small driver to run one vehicle scenario end to end until `cargodyn run` knows vehicles
 add_executable(cargodyn_vehicle_run ${PROJECT_SOURCE_DIR}/tests/validation/vehicle/vehicle_run_main.cpp)

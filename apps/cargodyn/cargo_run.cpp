@@ -3,6 +3,7 @@
 
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/core/progress.hpp"
+#include "cargodyn/core/tools_dir.hpp"
 #include "cargodyn/io/csv_writer.hpp"
 #include "cargodyn/io/json_writer.hpp"
 
@@ -192,7 +193,7 @@ RunReport run_prescribed_motion(const scenario::Scenario& s, cargo::CargoModel& 
 }
 
 bool draw_figures(const std::filesystem::path& run_dir, bool quiet) {
-    const std::string script = std::string(CARGODYN_TOOLS_DIR) + "/plot_cargo.py";
+    const std::string script = (tools_dir() / "plot_cargo.py").string();
     const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
     const std::string command = fmt::format("{} '{}' '{}'{}", python, script, run_dir.string(),
                                             quiet ? " >/dev/null 2>&1" : "");

@@ -6,6 +6,7 @@
 #include "provenance.hpp"
 
 #include "cargodyn/core/error.hpp"
+#include "cargodyn/core/tools_dir.hpp"
 #include "cargodyn/fmu/build_fmu.hpp"
 #include "cargodyn/scenario/coupling_config.hpp"
 #include "cargodyn/scenario/describe.hpp"
@@ -209,7 +210,7 @@ int compare(const std::vector<std::filesystem::path>& run_dirs, const std::files
             if (!std::filesystem::exists(d / name))
                 throw IoError(fmt::format("{}: not a finished vehicle run directory (no {})", d.string(), name));
     io::RunDirectory dir(out);
-    std::string command = fmt::format("/usr/bin/python3 '{}/compare_runs.py' '{}'", CARGODYN_TOOLS_DIR,
+    std::string command = fmt::format("/usr/bin/python3 '{}/compare_runs.py' '{}'", tools_dir().string(),
                                       dir.temporary().string());
     for (const auto& d : run_dirs) command += fmt::format(" '{}'", d.string());
     if (options.quiet) command += " >/dev/null";

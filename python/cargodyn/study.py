@@ -29,7 +29,7 @@ import tomllib
 from dataclasses import dataclass, field
 
 COMBINE = ("product", "zip")
-STUDY_KEYS = {"name", "base", "combine", "unset", "metrics", "description"}
+STUDY_KEYS = {"name", "base", "combine", "zip", "unset", "metrics", "description"}
 FIGURE_KEYS = {"metric", "against", "group_by", "along", "title", "kind"}
 
 
@@ -53,7 +53,9 @@ class Study:
     name: str
     bases: dict                      # label -> absolute scenario path
     combine: str
-    parameters: dict                 # dotted key (or "base") -> list of values
+    parameters: dict                 # dotted key (or "base", or "@label") -> list of values
+    fixed: dict = field(default_factory=dict)     # [set]: dotted key -> value, in every variant
+    zip: list = field(default_factory=list)       # groups of parameters that vary together
     unset: list = field(default_factory=list)
     metrics: list = field(default_factory=list)   # empty: every number of the summaries
     figures: list = field(default_factory=list)
@@ -117,6 +119,14 @@ def _flatten_vary(file, table, prefix=""):
     return out
 
 
+def _flatten_set(table, prefix=""):
+    out = {}
+    for k, v in table.items():
+        key = f"{prefix}.{k}" if prefix else k
+        out.update(_flatten_set(v, key) if isinstance(v, dict) else {key: v})
+    return out
+
+
 def load_study(file):
     """Read and check a study file (docs/studies.md)."""
     file = os.path.abspath(file)
@@ -128,8 +138,8 @@ def load_study(file):
     except tomllib.TOMLDecodeError as e:
         raise StudyError(f"{file}: TOML syntax error: {e}") from None
     for key in doc:
-        if key not in ("study", "vary", "figure"):
-            raise StudyError(f"{file}: unknown table [{key}] (a study has [study], [vary] and [[figure]])")
+        if key not in ("study", "set", "vary", "figure"):
+            raise StudyError(f"{file}: unknown table [{key}] (a study has [study], [set], [vary] and [[figure]])")
     head = doc.get("study")
     if not isinstance(head, dict):
         raise StudyError(f"{file}: missing table [study] (at least 'base', the scenario to vary)")
@@ -172,10 +182,25 @@ def load_study(file):
     parameters.update(_flatten_vary(file, vary))
     if "base" in vary:
         raise StudyError(f"{file}: key 'vary.base': the bases are varied through study.base = {{label = file}}")
-    if combine == "zip":
-        lengths = {k: len(v) for k, v in parameters.items()}
+    groups = head.get("zip", [list(parameters)] if combine == "zip" else [])
+    if not isinstance(groups, list) or not all(isinstance(g, list) and g for g in groups):
+        _fail(file, "study.zip", "a list of groups of varied parameters, [[\"a\", \"b\"], ...]", groups)
+    seen = set()
+    for g in groups:
+        for key in g:
+            if key not in parameters or key in seen:
+                _fail(file, "study.zip", f"each varied parameter at most once ({', '.join(parameters)})", key)
+            seen.add(key)
+        lengths = {k: len(parameters[k]) for k in g}
         if len(set(lengths.values())) > 1:
-            _fail(file, "study.combine", "lists of one length to zip", lengths)
+            _fail(file, "study.zip", "lists of one length to zip", lengths)
+    fixed = doc.get("set", {})
+    if not isinstance(fixed, dict):
+        _fail(file, "set", "a table of scenario keys and the value each variant has", fixed)
+    fixed = _flatten_set(fixed)
+    for key in fixed:
+        if key in parameters:
+            _fail(file, f"set.{key}", "a key that [vary] does not vary", "both")
     figures = []
     for k, fig in enumerate(doc.get("figure", [])):
         where = f"figure[{k}]"
@@ -196,7 +221,8 @@ def load_study(file):
         if f.kind == "map" and not f.along:
             _fail(file, f"{where}.along", "the varied parameter for the map's y axis", "nothing")
         figures.append(f)
-    return Study(file=file, name=name, bases=bases, combine=combine, parameters=parameters, unset=unset,
+    return Study(file=file, name=name, bases=bases, combine=combine, parameters=parameters, zip=groups, fixed=fixed,
+                 unset=unset,
                  metrics=metrics, figures=figures, description=head.get("description", ""))
 
 
@@ -212,10 +238,20 @@ def _format(value):
 
 
 def expand(study):
-    """The variants' parameter values, in order: the product of the lists, or their zip."""
+    """The variants' (name, values), in order: the product of the lists, the lists of each zip group
+    side by side (combine = "zip": all of them)."""
     keys = list(study.parameters)
-    lists = [study.parameters[k] for k in keys]
-    rows = itertools.product(*lists) if study.combine == "product" else zip(*lists)
+    # the factors of the product: each zip group one factor (its lists side by side), each other
+    # parameter one
+    zipped = {k for g in study.zip for k in g}
+    factors = [[dict(zip(g, row)) for row in zip(*(study.parameters[k] for k in g))] for g in study.zip]
+    factors += [[{k: v} for v in study.parameters[k]] for k in keys if k not in zipped]
+    rows = []
+    for combination in itertools.product(*factors):
+        values = {}
+        for part in combination:
+            values.update(part)
+        rows.append(tuple(values[k] for k in keys))
     shorts = {}
     for k in keys:
         short = k.rsplit(".", 1)[-1]
@@ -223,7 +259,7 @@ def expand(study):
     out, seen = [], set()
     for row in rows:
         values = dict(zip(keys, row))
-        parts = [_format(v) if k == "base" else f"{shorts[k]}-{_format(v)}" for k, v in values.items()]
+        parts = [_format(v) if k == "base" else f"{shorts[k].lstrip('@')}-{_format(v)}" for k, v in values.items()]
         name = "_".join(parts) or study.name
         while name in seen:
             name += "_"
@@ -248,7 +284,8 @@ def make_variants(study):
                 present.append(key)
             except KeyError:
                 pass
-        changes = {k: v for k, v in values.items() if k != "base"}
+        changes = dict(study.fixed)
+        changes.update({k: v for k, v in values.items() if k != "base" and not k.startswith("@")})
         changes["run.name"] = name
         try:
             s.update(changes, present)

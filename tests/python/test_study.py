@@ -89,6 +89,22 @@ class LocalStudy(TempTest):
         names = [n for n, _ in study.expand(s)]
         self.assertEqual(len(names), 4)
         self.assertEqual([v["cargo.fill_fraction"] for _, v in study.expand(s)], [0.2, 0.3, 0.4, 0.5])
+        # a zip group inside a product, with a label that is no scenario key
+        text = STUDY.format(base='"tiny.toml"', combine="product").replace(
+            '[vary]', '[set]\n"run.duration" = 0.04\n[vary]\n"@fill_percent" = [30, 40]').replace(
+            'combine = "product"', 'combine = "product"\nzip = [["cargo.fill_fraction", "@fill_percent"]]')
+        s = study.load_study(self.make_study(text=text))
+        rows = study.expand(s)
+        self.assertEqual(len(rows), 8)
+        self.assertEqual({(v["cargo.fill_fraction"], v["@fill_percent"]) for _, v in rows}, {(0.3, 30), (0.4, 40)})
+        self.assertEqual(rows[0][0], "fill_percent-30_fill_fraction-0.3_acceleration--1-0-0")
+        variants = study.make_variants(s)
+        self.assertEqual(variants[0].scenario.get("cargo.fill_fraction"), 0.3)
+        self.assertEqual(variants[0].scenario.get("run.name"), rows[0][0])
+        self.assertEqual(variants[0].scenario.get("run.duration"), 0.04)  # from [set]
+        bad = text.replace('zip = [["cargo.fill_fraction", "@fill_percent"]]', 'zip = [["cargo.fill_fraction", "motion.acceleration"]]')
+        with self.assertRaisesRegex(study.StudyError, "study.zip.*lists of one length"):
+            study.load_study(self.make_study(text=bad))
 
     def test_a_failing_variant_is_recorded_and_the_others_go_on(self):
         self.write("garbage.ckpt", "not a checkpoint\n")
@@ -137,6 +153,16 @@ class LocalStudy(TempTest):
         done = [n for k, n, s in executions(out) if k == "run" and s == "done"]
         self.assertEqual(sorted(done), sorted(set(done)))  # each finished exactly once
         self.assertEqual(len(done), 8)
+
+    def test_every_shipped_study_expands_to_variants_the_loader_accepts(self):
+        root = os.path.join(os.path.dirname(__file__), "..", "..", "studies")
+        files = [os.path.join(d, f) for d, _, names in os.walk(root) for f in names if f.endswith(".toml")]
+        self.assertGreaterEqual(len(files), 6)
+        for file in files:
+            s = study.load_study(file)
+            variants = study.make_variants(s)   # raises with the loader's message for a bad one
+            self.assertGreater(len(variants), 1, file)
+            self.assertTrue(s.figures, file)
 
     def test_bad_study_files_get_clear_errors_and_nothing_runs(self):
         self.write("tiny.toml", tiny())

@@ -15,11 +15,8 @@
 #include <optional>
 
 #include "cargodyn/core/error.hpp"
+#include "cargodyn/core/tools_dir.hpp"
 #include "cargodyn/vehicle/truck_mjcf.hpp"
-
-#ifndef CARGODYN_TOOLS_DIR
-#define CARGODYN_TOOLS_DIR "tools"
-#endif
 
 namespace cargodyn::scenario {
 
@@ -179,7 +176,7 @@ void write_vehicle_summary(const VehicleScenario& sc, const vehicle::ManoeuvreRe
 }
 
 bool plot_vehicle_figures(const std::filesystem::path& run_dir, bool quiet) {
-    const std::filesystem::path script = std::filesystem::path(CARGODYN_TOOLS_DIR) / "plot_vehicle.py";
+    const std::filesystem::path script = tools_dir() / "plot_vehicle.py";
     const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'{}", script.string(),
                                             run_dir.string(), quiet ? " >/dev/null 2>&1" : "");
     const int status = std::system(command.c_str());

@@ -259,6 +259,16 @@ VehicleScenario read_vehicle_scenario(const toml::table& root, const std::filesy
             mc.brake_torque[1] = m.number("brake_torque_rear", Range::non_negative("N m"));
         } else
             mc.brake_torque = vehicle::brake_load_case(static_cast<int>(m.integer("load_case", 1, 3)));
+        // the brake balance: the load case's total torque with another front share (a study's
+        // axis; the load cases themselves are 2/3 front)
+        if (m.has("brake_front_share")) {
+            if (explicit_torque)
+                m.fail("brake_front_share", "brake_front_share only with load_case (the torques give the share)",
+                       "brake_front_share with brake_torque_front and brake_torque_rear");
+            const double share = m.number("brake_front_share", Range::closed(0.0, 1.0));
+            const double total = mc.brake_torque[0] + mc.brake_torque[1];
+            mc.brake_torque = {share * total, (1.0 - share) * total};
+        }
         mc.brake_start_time = m.number("brake_start_time", mc.brake_start_time, Range::non_negative("s"));
         mc.standstill_speed = m.number("standstill_speed", mc.standstill_speed, Range::positive("m/s"));
     }

@@ -271,6 +271,25 @@ TEST_F(ScenarioFiles, VehicleTablesAreReadFromTheSameFile) {
     EXPECT_DOUBLE_EQ(s.coupling->exchange_interval, 1e-3);
 }
 
+// the brake balance moves the load case's total torque between the axles; with explicit torques
+// it would say the same twice, and is rejected
+TEST_F(ScenarioFiles, BrakeFrontShareSplitsTheLoadCasesTotalTorque) {
+    const std::string vehicle = "[vehicle]\nfile = \"" CARGODYN_SOURCE_DIR "/models/truck_18t.toml\"\n\n[manoeuvre]\n"
+                                "kind = \"braking\"\nentry_speed_kmh = 60.0\nload_case = 3\nbrake_front_share = 0.5\n";
+    const Scenario s = load_scenario(write("share.toml", edited("[motion]\nkind = \"rest\"\n", vehicle)));
+    const auto lc3 = vehicle::brake_load_case(3);
+    const double total = lc3[0] + lc3[1];
+    EXPECT_DOUBLE_EQ(s.vehicle->manoeuvre.brake_torque[0], 0.5 * total);
+    EXPECT_DOUBLE_EQ(s.vehicle->manoeuvre.brake_torque[1], 0.5 * total);
+    std::string both = vehicle;
+    both.replace(both.find("load_case = 3"), 13, "brake_torque_front = 1000.0\nbrake_torque_rear = 500.0");
+    const std::string m = error_for(edited("[motion]\nkind = \"rest\"\n", both));
+    EXPECT_TRUE(mentions(m, "brake_front_share only with load_case")) << m;
+    std::string out_of_range = vehicle;
+    out_of_range.replace(out_of_range.find("= 0.5"), 5, "= 1.5");
+    EXPECT_TRUE(mentions(error_for(edited("[motion]\nkind = \"rest\"\n", out_of_range)), "brake_front_share"));
+}
+
 TEST_F(ScenarioFiles, VehicleRunMayCarryItsLoadInTheVehicleModel) {
     const std::filesystem::path file = write(
         "rigid.toml", "[run]\nduration = 5.0\n\n[vehicle]\nfile = \"" CARGODYN_SOURCE_DIR
