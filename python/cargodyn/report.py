@@ -86,20 +86,34 @@ def _draw(study, fig, rows, file):
         ax.grid(True, alpha=0.3)
         if len(groups) > 1 or (groups and next(iter(groups)) != ""):
             ax.legend(title=fig.group_by or None)
-    else:  # a map over two parameters, one panel per group
+    else:  # a map over two parameters, one panel per group (and one of a difference)
         labels = list(groups) or [""]
-        figure, axes = plt.subplots(1, len(labels), figsize=(4.5 * len(labels) + 1, 4.2), squeeze=False)
+        panels = len(labels) + (1 if fig.difference else 0)
+        figure, axes = plt.subplots(1, panels, figsize=(4.5 * panels + 1, 4.2), squeeze=False)
         values = [r["metrics"][fig.metric] for r in done] or [0.0]
         lo, hi = min(values), max(values)
-        for ax, label in zip(axes[0], labels):
+        for k, (ax, label) in enumerate(zip(axes[0], labels)):
             members = groups.get(label, [])
             points = ax.scatter([r[fig.against] for r in members], [r[fig.along] for r in members],
                                 c=[r["metrics"][fig.metric] for r in members], s=260, marker="s",
                                 cmap="viridis", vmin=lo, vmax=hi)
             ax.set_xlabel(fig.against)
-            ax.set_ylabel(fig.along)
+            if k == 0:
+                ax.set_ylabel(fig.along)
             ax.set_title(f"{fig.group_by} = {label}" if fig.group_by else "")
-        figure.colorbar(points, ax=axes[0].tolist(), label=fig.metric)
+        figure.colorbar(points, ax=axes[0][:len(labels)].tolist(), label=fig.metric)
+        if fig.difference:
+            a, b = (str(g) for g in fig.difference)
+            of_b = {(r[fig.against], r[fig.along]): r["metrics"][fig.metric] for r in groups.get(b, [])}
+            both = [(r[fig.against], r[fig.along], r["metrics"][fig.metric] - of_b[(r[fig.against], r[fig.along])])
+                    for r in groups.get(a, []) if (r[fig.against], r[fig.along]) in of_b]
+            ax = axes[0][-1]
+            span = max([abs(d) for _, _, d in both] + [1e-12])
+            shown = ax.scatter([x for x, _, _ in both], [y for _, y, _ in both], c=[d for _, _, d in both], s=260,
+                               marker="s", cmap="coolwarm", vmin=-span, vmax=span)
+            ax.set_xlabel(fig.against)
+            ax.set_title(f"{a} minus {b}")
+            figure.colorbar(shown, ax=ax, label=f"difference in {fig.metric}")
     figure.suptitle(fig.title or f"{study.name}: {fig.metric}")
     missing = len(rows) - len(done)
     if missing:

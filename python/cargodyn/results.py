@@ -3,19 +3,22 @@ the derived figures a study tabulates (docs/python.md)."""
 import json
 import math
 import os
+import re
 
 import numpy as np
 
 
 def _read_csv(path):
-    """cargodyn's CSV ("name [unit],..." then numbers) as ({name: array}, {name: unit})."""
+    """cargodyn's CSV ("name [unit]" or "name[unit]" per column, then numbers) as
+    ({name: array}, {name: unit})."""
     with open(path) as f:
         header = f.readline().rstrip("\n").split(",")
     names, units = [], {}
     for cell in header:
-        name, _, unit = cell.partition(" [")
+        m = re.fullmatch(r"(.*?)\s*\[(.*)\]", cell)
+        name, unit = (m.group(1), m.group(2)) if m else (cell, "")
         names.append(name)
-        units[name] = unit[:-1] if unit.endswith("]") else ""
+        units[name] = unit
     data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     return {n: data[:, k] for k, n in enumerate(names)}, units
 

@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 
 COMBINE = ("product", "zip")
 STUDY_KEYS = {"name", "base", "combine", "zip", "unset", "metrics", "description"}
-FIGURE_KEYS = {"metric", "against", "group_by", "along", "title", "kind"}
+FIGURE_KEYS = {"metric", "against", "group_by", "along", "title", "kind", "difference"}
 
 
 class StudyError(ValueError):
@@ -45,6 +45,7 @@ class Figure:
     along: str = ""      # a map: the second parameter (its y axis)
     kind: str = "line"   # "line": metric against a parameter, one line per group; "map": over two
     title: str = ""
+    difference: list = field(default_factory=list)   # a map: [A, B], a panel of group A's metric minus B's
 
 
 @dataclass
@@ -220,6 +221,9 @@ def load_study(file):
             _fail(file, f"{where}.against", "the varied parameter for the x axis", "nothing")
         if f.kind == "map" and not f.along:
             _fail(file, f"{where}.along", "the varied parameter for the map's y axis", "nothing")
+        if f.difference and (f.kind != "map" or not f.group_by or len(f.difference) != 2 or
+                             not all(str(g) in map(str, parameters[f.group_by]) for g in f.difference)):
+            _fail(file, f"{where}.difference", "in a map with group_by, two of the group's values [A, B]", f.difference)
         figures.append(f)
     return Study(file=file, name=name, bases=bases, combine=combine, parameters=parameters, zip=groups, fixed=fixed,
                  unset=unset,

@@ -90,6 +90,24 @@ class Results(TempTest):
             cargodyn.read_result(self.dir)
 
 
+    def test_a_vehicle_run_reads_with_its_units_and_derived_metrics(self):
+        scenarios = os.path.join(os.path.dirname(__file__), "..", "..", "scenarios")
+        s = cargodyn.load(os.path.join(scenarios, "vehicle_braking_lc3_rigid.toml"))
+        s.update({"manoeuvre.road_friction": 0.3, "output.figures": False})
+        out = os.path.join(self.dir, "truck")
+        s.run(out, quiet=True)
+        r = cargodyn.read_result(out)
+        self.assertEqual(r.units["rear_left_fz_norm"], "-")
+        self.assertEqual(r.units["rear_left_fz"], "N")
+        m = r.metrics()
+        expected = min(r.timeseries["rear_left_fz_norm"].min(), r.timeseries["rear_right_fz_norm"].min())
+        self.assertEqual(m["min_rear_fz_ratio"], expected)
+        self.assertEqual(m["road_friction"], 0.3)
+        self.assertIn("peak_load_transfer_ratio.rear", m)
+        locked = any(r.summary["first_wheel_lock_time_s"][w] is not None for w in ("rear_left", "rear_right"))
+        self.assertEqual(m["rear_locked"], 1.0 if locked else 0.0)
+
+
 class LongRuns(TempTest):
     def test_a_run_releases_the_gil(self):
         s = cargodyn.load(self.write("tiny.toml", tiny(duration=1.0)))
