@@ -229,9 +229,16 @@ def write_outputs(study, variants, out, report):
         names.append(_figure_name(fig))
         _draw(study, fig, rows, os.path.join(out, "figures", names[-1]))
     failed = sum(r["status"] == "failed" for r in rows)
+    previous = 0.0
+    try:
+        with open(os.path.join(out, "study.json")) as f:
+            previous = float(json.load(f).get("wall_time_all_invocations_s", 0.0))
+    except (OSError, ValueError):
+        pass
     info = {"study": study.name, "file": study.file, "variants": len(rows), "failed": failed,
             "done": sum(r["status"] == "done" for r in rows), "ran_now": report.ran,
-            "finished_before": report.finished_before, "wall_time_s": report.wall_s, "figures": names}
+            "finished_before": report.finished_before, "wall_time_s": report.wall_s,
+            "wall_time_all_invocations_s": previous + report.wall_s, "figures": names}
     with open(os.path.join(out, "study.json.tmp"), "w") as f:
         json.dump(info, f, indent=2)
     os.replace(os.path.join(out, "study.json.tmp"), os.path.join(out, "study.json"))

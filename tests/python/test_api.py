@@ -108,6 +108,33 @@ class Results(TempTest):
         self.assertEqual(m["rear_locked"], 1.0 if locked else 0.0)
 
 
+class Install(TempTest):
+    def test_make_install_puts_the_package_where_debians_python_finds_it(self):
+        from support import BUILD
+        stage = os.path.join(self.dir, "stage")
+        r = subprocess.run(["cmake", "--install", BUILD, "--prefix", "/usr/local"], capture_output=True, text=True,
+                           env=dict(os.environ, DESTDIR=stage))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        packages = [os.path.dirname(p) for p, _, files in os.walk(stage) if p.endswith("/cargodyn")
+                    and "__init__.py" in files]
+        self.assertEqual(len(packages), 1, packages)
+        installed = packages[0][len(stage):]          # where it lands without DESTDIR
+        search = subprocess.run(["/usr/bin/python3", "-c", "import sys; print('\\n'.join(sys.path))"],
+                                capture_output=True, text=True, env={"PATH": os.environ["PATH"]}).stdout.split()
+        self.assertIn(installed, search)              # Debian's python3 looks there by itself
+        env = dict(os.environ, PYTHONPATH=packages[0])
+        r = subprocess.run(["/usr/bin/python3", "-c", "import cargodyn, sys; print(cargodyn.__file__, cargodyn.version())"],
+                           capture_output=True, text=True, env=env, cwd=self.dir)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn(packages[0], r.stdout)
+        program = os.path.join(stage, "usr", "local", "bin", "cargodyn")
+        self.assertIn(r.stdout.split(None, 1)[1].strip(), subprocess.run([program, "--version"], capture_output=True,
+                                                                         text=True).stdout)
+        for f in ("lib/cargodyn/cargodyn_cargo_fmi3.so", "lib/cargodyn/cargodyn_cargo_fmi2.so",
+                  "share/cargodyn/tools/plot_vehicle.py"):
+            self.assertTrue(os.path.isfile(os.path.join(stage, "usr", "local", f)), f)
+
+
 class LongRuns(TempTest):
     def test_a_run_releases_the_gil(self):
         s = cargodyn.load(self.write("tiny.toml", tiny(duration=1.0)))
