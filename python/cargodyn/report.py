@@ -67,7 +67,7 @@ def _label(value):
     return f"{value:g}" if isinstance(value, float) else str(value)
 
 
-def _draw(study, fig, rows, file):
+def _draw(study, fig, rows, file, title):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -114,7 +114,7 @@ def _draw(study, fig, rows, file):
             ax.set_xlabel(fig.against)
             ax.set_title(f"{a} minus {b}")
             figure.colorbar(shown, ax=ax, label=f"difference in {fig.metric}")
-    figure.suptitle(fig.title or f"{study.name}: {fig.metric}")
+    figure.suptitle(title or f"{study.name}: {fig.metric}")
     missing = len(rows) - len(done)
     if missing:
         figure.text(0.01, 0.01, f"{missing} of {len(rows)} variants without this metric (failed or not run)",
@@ -226,8 +226,16 @@ def write_outputs(study, variants, out, report):
     os.makedirs(os.path.join(out, "figures"), exist_ok=True)
     names = []
     for fig in study.figures:
-        names.append(_figure_name(fig))
-        _draw(study, fig, rows, os.path.join(out, "figures", names[-1]))
+        # split_by: one figure per value of that parameter, of the rows that have it
+        for value in study.parameters[fig.split_by] if fig.split_by else [None]:
+            part = rows if value is None else [r for r in rows if r[fig.split_by] == value]
+            suffix = "" if value is None else f"_{fig.split_by.replace('.', '-')}-{_label(value)}"
+            names.append(_figure_name(fig)[:-len(".png")] + suffix + ".png")
+            title = fig.title if value is None else f"{fig.title or study.name}: {fig.split_by} = {_label(value)}"
+            _draw(study, fig, part, os.path.join(out, "figures", names[-1]), title)
+    for stale in os.listdir(os.path.join(out, "figures")):   # figures the study no longer declares
+        if stale.endswith(".png") and stale not in names:
+            os.remove(os.path.join(out, "figures", stale))
     failed = sum(r["status"] == "failed" for r in rows)
     previous = 0.0
     try:

@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 
 COMBINE = ("product", "zip")
 STUDY_KEYS = {"name", "base", "combine", "zip", "unset", "metrics", "description"}
-FIGURE_KEYS = {"metric", "against", "group_by", "along", "title", "kind", "difference"}
+FIGURE_KEYS = {"metric", "against", "group_by", "along", "title", "kind", "difference", "split_by"}
 
 
 class StudyError(ValueError):
@@ -46,6 +46,7 @@ class Figure:
     kind: str = "line"   # "line": metric against a parameter, one line per group; "map": over two
     title: str = ""
     difference: list = field(default_factory=list)   # a map: [A, B], a panel of group A's metric minus B's
+    split_by: str = ""   # one figure per value of this parameter
 
 
 @dataclass
@@ -213,7 +214,7 @@ def load_study(file):
         f = Figure(**{key: fig[key] for key in fig})
         if f.kind not in ("line", "map"):
             _fail(file, f"{where}.kind", "\"line\" or \"map\"", f.kind)
-        for key in ("against", "group_by", "along"):
+        for key in ("against", "group_by", "along", "split_by"):
             value = getattr(f, key)
             if value and value not in parameters:
                 _fail(file, f"{where}.{key}", f"one of the varied parameters ({', '.join(parameters)})", value)
@@ -336,6 +337,12 @@ def execute(job, depends_on=None):
         if job.get("error") and os.path.exists(job["error"]):
             os.remove(job["error"])
     except Exception as e:   # a cargodyn error, or anything else: recorded, and the others go on
+        if os.path.isdir(job["out"]):
+            # another worker finished the same job first (a task of an interrupted study that ran
+            # on): its folder stands, this one's commit found it there
+            result.update(ran=True, wall_s=time.monotonic() - start)
+            _log(job, f"end {job['kind']} {job['name']} duplicate")
+            return result
         result.update(status="failed", error=str(e) if isinstance(e, Error) else f"{type(e).__name__}: {e}")
         if job.get("error"):
             _write_atomically(job["error"], str(e) + "\n")
@@ -443,11 +450,17 @@ def _run_dask(settles, runs, scheduler, progress):
                    for key, job in settles.items()}
         futures = [client.submit(execute, job, settled.get(key), key=f"run-{job['out']}", pure=False)
                    for key, job in runs]
-        for future in as_completed(futures):
-            result = future.result()
-            future.release()
-            results.append(result)
-            progress.record(result)
+        try:
+            for future in as_completed(futures):
+                result = future.result()
+                future.release()
+                results.append(result)
+                progress.record(result)
+        except KeyboardInterrupt:
+            # what has not started never will; a run under way finishes on its worker (Dask cannot
+            # stop a task), and its folder counts as finished for the next invocation
+            client.cancel(futures + list(settled.values()))
+            raise
     return results
 
 

@@ -109,6 +109,38 @@ class DaskStudy(TempTest):
         self.assertEqual(starts.count(lost), 2, "the lost run was started again elsewhere")
         self.assertFalse([n for n in os.listdir(runs) if ".tmp-" in n])  # nothing half-written
 
+    def test_an_interrupted_study_restarted_on_the_cluster_runs_only_what_is_missing(self):
+        from support import PROGRAM
+        self.write("tiny.toml", tiny(duration=0.6))
+        file = self.write("study.toml", STUDY.format(base='"tiny.toml"', combine="product"))
+        out = os.path.join(self.dir, "out")
+        p = subprocess.Popen([PROGRAM, "study", "-q", file, "-o", out, "--scheduler", self.address], env=self.env,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline:  # until a run has finished and another has begun
+            if os.path.exists(os.path.join(out, "executions.log")):
+                log = executions(out)
+                if any(k == "run" and s == "done" for k, n, s in log) and log[-1][2] is None:
+                    break
+            time.sleep(0.05)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=120)
+        self.assertEqual(p.returncode, 130, err)
+        runs = os.path.join(out, "runs")
+        before = {n for n in os.listdir(runs) if os.path.isdir(os.path.join(runs, n)) and ".tmp-" not in n}
+        self.assertGreaterEqual(len(before), 1)
+        self.assertLess(len(before), 8)
+        lines = len(executions(out))
+        report = study.run_study(file, out, scheduler=self.address, quiet=True)
+        self.assertGreaterEqual(report.finished_before, len(before))
+        restarted = {n for k, n, s in executions(out)[lines:] if k == "run" and s is None}
+        self.assertFalse(restarted & before, "a finished run was run again")
+        self.assertEqual({r["status"] for r in table(out)}, {"done"})
+        done = [n for k, n, s in executions(out) if k == "run" and s == "done"]
+        self.assertEqual(sorted(done), sorted(set(done)))  # each finished exactly once
+        self.assertEqual(len(done), 8)
+        self.assertFalse([n for n in os.listdir(os.path.join(out, "runs")) if ".tmp-" in n])
+
 
 if __name__ == "__main__":
     unittest.main()
