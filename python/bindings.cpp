@@ -216,10 +216,15 @@ app::CommonOptions options(int threads, bool quiet) {
     return o;
 }
 
-scenario::Scenario with_threads(const PyScenario& s, int threads, bool quiet) {
-    scenario::Scenario copy = s.loaded();
-    app::use_threads(copy, options(threads, quiet));
-    return copy;
+/// A subcommand on a loaded scenario (app::settle, app::run) as a method: the scenario with the
+/// thread count asked for, run without the GIL.
+using Command = void (*)(const scenario::Scenario&, const std::filesystem::path&, const app::CommonOptions&);
+auto released_command(Command command) {
+    return [command](const PyScenario& s, const std::filesystem::path& out, int threads, bool quiet) {
+        scenario::Scenario copy = s.loaded();
+        app::use_threads(copy, options(threads, quiet));
+        run_released([&] { command(copy, out, options(threads, quiet)); });
+    };
 }
 
 }  // namespace
@@ -275,20 +280,9 @@ PYBIND11_MODULE(_core, m) {
              "the scenario as it runs, every default written out (scenario.resolved.toml)")
         .def("check", [](const PyScenario& s) { return app::check_report(s.loaded()); },
              "read every file the scenario names; the text `cargodyn check` prints")
-        .def(
-            "settle",
-            [](const PyScenario& s, const std::filesystem::path& out, int threads, bool quiet) {
-                const auto copy = with_threads(s, threads, quiet);
-                run_released([&] { app::settle(copy, out, options(threads, quiet)); });
-            },
-            py::arg("out"), py::arg("threads") = 0, py::arg("quiet") = false,
-            "fill and settle the cargo (or take it from the cache) into the new run folder `out`")
-        .def(
-            "run",
-            [](const PyScenario& s, const std::filesystem::path& out, int threads, bool quiet) {
-                const auto copy = with_threads(s, threads, quiet);
-                run_released([&] { app::run(copy, out, options(threads, quiet)); });
-            },
-            py::arg("out"), py::arg("threads") = 0, py::arg("quiet") = false,
+        .def("settle", released_command(&app::settle), py::arg("out"), py::arg("threads") = 0,
+             py::arg("quiet") = false,
+             "fill and settle the cargo (or take it from the cache) into the new run folder `out`")
+        .def("run", released_command(&app::run), py::arg("out"), py::arg("threads") = 0, py::arg("quiet") = false,
             "run the scenario (prescribed motion or coupled) into the new run folder `out`");
 }
