@@ -39,6 +39,8 @@ cargodyn_test_folder(unit/cargo unit cargodyn_cargo_models ENVIRONMENT OMP_NUM_T
 cargodyn_test_folder(unit/io unit cargodyn_io)
 cargodyn_test_folder(unit/scenario unit cargodyn_scenario)
 cargodyn_test_folder(unit/sph unit cargodyn_sph)
+# the settled-state key and the other setup the program runs before a cargo moves
+cargodyn_test_folder(unit/setup unit cargodyn_setup)
 cargodyn_test_folder(unit/cosim unit cargodyn_cosim cargodyn_cargo_models ENVIRONMENT OMP_NUM_THREADS=1)
 cargodyn_test_folder(validation/dem validation cargodyn_cargo ENVIRONMENT OMP_NUM_THREADS=1)
 # small quasi-2D scenes (at most 1,600 particles): one thread each, as ctest runs them side by side

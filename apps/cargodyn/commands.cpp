@@ -62,6 +62,17 @@ void in_run_directory(const scenario::Scenario& s, const std::filesystem::path& 
 
 }  // namespace
 
+namespace {
+/// The settled bed's solid fraction, when the cache (or the scenario's checkpoint) holds it.
+std::string packing_line(const scenario::Scenario& s) {
+    if (!s.has_cargo || s.cargo.settles_as == scenario::CargoModelKind::liquid) return "";
+    std::filesystem::path source;
+    if (const auto phi = setup::settled_solid_fraction(s, &source))
+        return fmt::format("packing   settled solid fraction {:.4f} (measured in {})\n", *phi, source.string());
+    return "packing   not settled yet: settling measures the solid fraction (settle.json)\n";
+}
+}  // namespace
+
 std::string check_report(const scenario::Scenario& s) {
     // everything a run reads, the files the scenario names included, so that a scenario that
     // passes does not fail on its input later
@@ -76,7 +87,7 @@ std::string check_report(const scenario::Scenario& s) {
                                         "it is used as it is\n",
                                         s.cargo.checkpoint->string(), differences);
     }
-    return fmt::format("{}: ok\n{}{}\n", s.file.string(), warnings, scenario::describe(s));
+    return fmt::format("{}: ok\n{}{}\n{}", s.file.string(), warnings, scenario::describe(s), packing_line(s));
 }
 
 int check(const std::filesystem::path& file, const CommonOptions& options) {

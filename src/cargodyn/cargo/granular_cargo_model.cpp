@@ -1,5 +1,7 @@
 #include "cargodyn/cargo/granular_cargo_model.hpp"
 
+#include "cargodyn/cargo/packing.hpp"
+
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/io/checkpoint.hpp"
 #include "cargodyn/io/vtk_writer.hpp"
@@ -88,6 +90,10 @@ void GranularCargoModel::describe_settled(io::JsonValue& o, const SettlingFacts&
     o["time_step_s"] = cargo_->time_step();
     add_settling_facts(o, facts);
     o["max_overlap_m"] = cargo_->dem().max_overlap();
+    // the packing decides how the bed surges (docs/models/packing.md)
+    const PackingMeasure packing = measure_packing(cargo_->tank(), p);
+    o["solid_fraction"] = packing.samples > 0 ? io::JsonValue(packing.solid_fraction) : io::JsonValue(nullptr);
+    o["solid_fraction_sampled_volume_m3"] = packing.sampled_volume;
     o["fingerprint"] = fingerprint;
 }
 

@@ -112,6 +112,9 @@ std::string cargo_text(const Scenario& scenario) {
     s += "\n          " + law_text(g);
     s += fmt::format(", e {}, mu {} (wall {}), rolling {}", g.restitution, g.friction,
                      g.wall_friction, g.rolling_friction);
+    s += c.solid_fraction
+             ? fmt::format("\n          poured to solid fraction {} (docs/models/packing.md)", *c.solid_fraction)
+             : std::string("\n          lattice fill (face-centred cubic: settles dense, docs/models/packing.md)");
     if (c.checkpoint) s += fmt::format("\n          checkpoint {}", c.checkpoint->string());
     if (c.model == CargoModelKind::reduced) {
         const cargo::HeapParameters& h = c.reduced.heap;

@@ -264,9 +264,9 @@ LiquidConfig read_liquid(TableReader r, double smallest_dimension) {
 
 CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
     static const std::vector<KindKeys> models = {
-        {"granular", {"jitter", "granular"}},
-        {"rigid", {"jitter", "granular", "liquid"}},
-        {"reduced", {"jitter", "granular", "liquid", "reduced"}},
+        {"granular", {"jitter", "solid_fraction", "granular"}},
+        {"rigid", {"jitter", "solid_fraction", "granular", "liquid"}},
+        {"reduced", {"jitter", "solid_fraction", "granular", "liquid", "reduced"}},
         {"liquid", {"liquid"}},
     };
     CargoConfig cargo;
@@ -303,6 +303,9 @@ CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
             smallest_tank_dimension(tank));
     } else {
         cargo.jitter = r.number("jitter", cargo.jitter, {0.0, 0.5, false, true, ""});
+        // between a loose gas and the densest random packing of equal spheres (about 0.64; the
+        // walls order a poured bed up to about 0.67): what the poured fill can be asked for
+        cargo.solid_fraction = r.optional_number("solid_fraction", Range::closed(0.5, 0.7));
         cargo.granular =
             read_granular(required_table(r, "granular", "particle radius, density and contact law"),
                           smallest_tank_dimension(tank));

@@ -124,6 +124,9 @@ struct CargoConfig {
     std::optional<double> fill_fraction;  ///< of each compartment's height [-]
     std::optional<double> mass;           ///< total cargo mass [kg] (alternative to fill_fraction)
     double jitter = 0.02;                 ///< lattice jitter as a fraction of the radius [-]
+    /// Set: the granulate is poured (random spheres deposited with a tuned fill friction) until
+    /// the settled bed has this solid fraction in its interior; unset: the lattice fill [-].
+    std::optional<double> solid_fraction;
     std::optional<std::filesystem::path> checkpoint;  ///< start from this settled state
     GranularConfig granular;  ///< model granular (or rigid, settled as granular)
     LiquidConfig liquid;      ///< model liquid (or rigid, settled as liquid)

@@ -196,6 +196,7 @@ void write_cargo(TomlText& t, const CargoConfig& c) {
         write_liquid(t, c.liquid);
     } else {
         t.key("jitter", c.jitter);
+        if (c.solid_fraction) t.key("solid_fraction", *c.solid_fraction);
         write_granular(t, c.granular);
     }
     if (c.model == CargoModelKind::reduced) write_reduced(t, c.reduced, c.settles_as == CargoModelKind::liquid);

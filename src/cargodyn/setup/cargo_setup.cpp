@@ -2,6 +2,7 @@
 
 #include "cargodyn/cargo/granular_cargo_model.hpp"
 #include "cargodyn/cargo/liquid_cargo_model.hpp"
+#include "cargodyn/cargo/packing.hpp"
 #include "cargodyn/cargo/rigid_cargo_model.hpp"
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/core/progress.hpp"
@@ -193,11 +194,14 @@ std::string fingerprint(const Scenario& s) {
     const auto& g = s.cargo.granular;
     // the skin sets when the neighbour lists are rebuilt, and with them the particles' order
     // and the order of the force sums: it changes the settled state's bits
+    // a poured fill adds its word; the lattice fill's key stays what it was before pouring existed
+    const std::string poured =
+        s.cargo.solid_fraction ? fmt::format(" poured={}", *s.cargo.solid_fraction) : std::string();
     return fmt::format(
-        "{}; cargo fill={} mass={} jitter={} seed={}; granular r={} rho={} e={} mu={} muw={} "
+        "{}; cargo fill={} mass={} jitter={} seed={}{}; granular r={} rho={} e={} mu={} muw={} "
         "mur={} law={} dt={} skin={}; {}",
         tank, s.cargo.fill_fraction.value_or(-1), s.cargo.mass.value_or(-1), s.cargo.jitter, s.run.seed,
-        g.radius, g.density, g.restitution, g.friction, g.wall_friction, g.rolling_friction,
+        poured, g.radius, g.density, g.restitution, g.friction, g.wall_friction, g.rolling_friction,
         law_parameters_text(g), time_step(s), g.skin, settling);
 }
 
@@ -304,6 +308,32 @@ std::string check_checkpoint(const Scenario& s) {
     return differences.empty() ? "the fingerprints differ" : differences;
 }
 
+namespace {
+
+/// The spheres settling starts from: the lattice fill, or the poured bed of the stated solid
+/// fraction (already at rest: settling then only confirms it).
+particles::ParticleSet initial_bed(const Scenario& s, const geometry::TriangleMesh& tank,
+                                   const dem::DemConfig& config, double dt,
+                                   const cargo::SettlingParams& params, bool quiet) {
+    if (!s.cargo.solid_fraction) return cargo::fill_lattice(tank, make_fill(s));
+    cargo::PourSpec spec;
+    spec.solid_fraction = *s.cargo.solid_fraction;
+    Progress progress(fmt::format("pouring to solid fraction {} (attempts)", spec.solid_fraction),
+                      spec.max_attempts, quiet);
+    const auto poured = cargo::pour_to_solid_fraction(
+        tank, make_fill(s), config, dt, params, spec,
+        [&](const cargo::PourAttempt& a) {
+            if (!quiet)
+                fmt::print(stderr, "\npour: fill friction {:.3f} gives solid fraction {:.4f}\n", a.fill_friction,
+                           a.solid_fraction);
+        },
+        [&](double attempts) { progress.update(attempts); });
+    progress.finish();
+    return poured.particles;
+}
+
+}  // namespace
+
 SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
     if (s.cargo.settles_as == scenario::CargoModelKind::liquid) return make_settled_liquid(s, quiet);
     const auto tank = make_tank(s);
@@ -329,8 +359,8 @@ SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
         out.facts.converged = true;
         return out;
     }
-    auto particles = std::make_unique<cargo::ParticleCargo>(tank, cargo::fill_lattice(tank, make_fill(s)), config, dt);
     const auto params = make_settling(s.settling);
+    auto particles = std::make_unique<cargo::ParticleCargo>(tank, initial_bed(s, tank, config, dt, params, quiet), config, dt);
     Progress progress(fmt::format("settling {} particles", particles->particles().size()), params.max_time, quiet);
     const auto settling = cargo::settle(*particles, params, [&](double t) { progress.update(t); });
     progress.finish();
@@ -339,6 +369,23 @@ SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
     out.facts = {settling.time, settling.converged, settling.kinetic_energy, false, false};
     out.model = std::make_unique<cargo::GranularCargoModel>(std::move(particles));
     return out;
+}
+
+std::optional<double> settled_solid_fraction(const Scenario& s, std::filesystem::path* source_out) {
+    if (!s.has_cargo || s.cargo.settles_as == scenario::CargoModelKind::liquid) return std::nullopt;
+    const auto cache = settled_cache_file(s);
+    bool from_cache = false;
+    const auto source = settled_source(
+        s, cache,
+        [&] {
+            std::ifstream in(cache, std::ios::binary);
+            return io::read_checkpoint(in, cache.string()).fingerprint;
+        },
+        from_cache);
+    if (!source) return std::nullopt;
+    if (source_out) *source_out = *source;
+    const auto measure = cargo::measure_packing(make_tank(s), io::read_checkpoint(*source).particles);
+    return measure.samples > 0 ? std::optional<double>(measure.solid_fraction) : std::nullopt;
 }
 
 std::unique_ptr<cargo::CargoModel> make_cargo_model(const Scenario& s, SettledCargo settled) {

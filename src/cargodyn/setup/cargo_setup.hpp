@@ -12,6 +12,7 @@
 #include "cargodyn/scenario/scenario.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace cargodyn::setup {
@@ -49,6 +50,11 @@ std::filesystem::path settled_cache_file(const scenario::Scenario& s);
 /// The scenario's checkpoint, else a cached settled state of the same fingerprint, else fill and
 /// settle now (and cache the result).
 SettledCargo make_settled_cargo(const scenario::Scenario& s, bool quiet);
+
+/// The solid fraction of the settled granular bed (cargo::measure_packing) when the scenario's
+/// checkpoint or the settled-state cache holds it; nothing when the cargo is not granular or is
+/// not settled yet. `source` receives the file it was measured from.
+std::optional<double> settled_solid_fraction(const scenario::Scenario& s, std::filesystem::path* source = nullptr);
 
 /// The scenario's cargo model from its settled state: the settled particles themselves, or for
 /// model = "rigid" their rigid twin (same mass, centre of gravity and inertia), for model =

@@ -150,6 +150,7 @@ reference_point = [0.1, -0.2, 0.3]
 model = "granular"
 fill_fraction = 0.3333333333333333
 jitter = 0.07
+solid_fraction = 0.61
 checkpoint = "no/such.ckpt"
 [cargo.granular]
 radius = 0.0123
