@@ -58,7 +58,9 @@ TEST(Packing, MeasuresTheSolidFractionOfExactLattices) {
 TEST(Packing, AnEmptyTankHasNoInterior) {
     const auto tank = geometry::make_box_tank(0.5, 0.5, 0.5, 1, 0.0);
     particles::ParticleSet none;
-    EXPECT_EQ(cargo::measure_packing(tank, none).samples, 0u);
+    const auto m = cargo::measure_packing(tank, none);
+    test::record_measuredf("no spheres: %zu interior samples, solid fraction %.1f", m.samples, m.solid_fraction);
+    EXPECT_EQ(m.samples, 0u);
 }
 
 /// The bed of the poured-fill tests: 2 cm spheres in a 0.5 m box filled to 60 % of its height.
@@ -106,6 +108,7 @@ TEST(Packing, ALooserBedThanTheFrictionHoldsIsRefusedWithTheRangeReached) {
         (void)cargo::pour_to_solid_fraction(bed.tank, bed.fill, bed.config, bed.dt, bed.settling, spec);
         FAIL() << "expected SimulationError";
     } catch (const SimulationError& e) {
+        test::record_measuredf("%s", e.what());
         EXPECT_NE(std::string(e.what()).find("the loosest poured bed"), std::string::npos) << e.what();
     }
 }
@@ -119,6 +122,7 @@ TEST(Packing, AFillThatCannotFitIsRefused) {
                           bed.settling, 0.5);
         FAIL() << "expected GeometryError";
     } catch (const GeometryError& e) {
+        test::record_measuredf("%s", e.what());
         EXPECT_NE(std::string(e.what()).find("does not fit"), std::string::npos) << e.what();
     }
 }
