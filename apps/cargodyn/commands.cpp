@@ -67,9 +67,13 @@ namespace {
 std::string packing_line(const scenario::Scenario& s) {
     if (!s.has_cargo || s.cargo.settles_as == scenario::CargoModelKind::liquid) return "";
     std::filesystem::path source;
-    if (const auto phi = setup::settled_solid_fraction(s, &source))
-        return fmt::format("packing   settled solid fraction {:.4f} (measured in {})\n", *phi, source.string());
-    return "packing   not settled yet: settling measures the solid fraction (settle.json)\n";
+    const auto packing = setup::settled_packing(s, &source);
+    if (!packing) return "packing   not settled yet: settling measures the solid fraction (settle.json)\n";
+    if (packing->samples == 0)
+        return fmt::format("packing   settled ({}), too thin a bed for an interior to measure the solid fraction in\n",
+                           source.string());
+    return fmt::format("packing   settled solid fraction {:.4f} (measured in {})\n", packing->solid_fraction,
+                       source.string());
 }
 }  // namespace
 

@@ -100,6 +100,19 @@ TEST_F(SettledCache, EveryKeyedInputMissesAndEveryOtherHits) {
     for (const auto& c : unkeyed) EXPECT_TRUE(settled_from_cache(c.text)) << c.what << " is in the key";
 }
 
+TEST_F(SettledCache, CheckReportsThePackingOfTheCachedState) {
+    const auto file = write("cache.toml", scenario(box_tank()));
+    auto r = run_cli("check " + file.string());
+    EXPECT_NE(r.output.find("packing   not settled yet"), std::string::npos) << r.output;
+    ASSERT_FALSE(settled_from_cache(scenario(box_tank())));
+    // this bed is four spheres deep: settled, but with no interior two diameters from its bounds
+    r = run_cli("check " + file.string());
+    EXPECT_NE(r.output.find("packing   settled ("), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("too thin a bed"), std::string::npos) << r.output;
+    EXPECT_NE(read_file(dir_ / ("settled_" + std::to_string(runs_)) / "settle.json").find("\"solid_fraction\": null"),
+              std::string::npos);
+}
+
 TEST_F(SettledCache, AnStlTankIsKeyedByItsContentsNotItsPath) {
     const auto stl = dir_ / "tank.stl";
     geometry::write_stl(stl, geometry::make_box_tank(0.1, 0.06, 0.06, 1, 0.0), geometry::StlFormat::ascii);

@@ -371,7 +371,7 @@ SettledCargo make_settled_cargo(const Scenario& s, bool quiet) {
     return out;
 }
 
-std::optional<double> settled_solid_fraction(const Scenario& s, std::filesystem::path* source_out) {
+std::optional<cargo::PackingMeasure> settled_packing(const Scenario& s, std::filesystem::path* source_out) {
     if (!s.has_cargo || s.cargo.settles_as == scenario::CargoModelKind::liquid) return std::nullopt;
     const auto cache = settled_cache_file(s);
     bool from_cache = false;
@@ -384,8 +384,7 @@ std::optional<double> settled_solid_fraction(const Scenario& s, std::filesystem:
         from_cache);
     if (!source) return std::nullopt;
     if (source_out) *source_out = *source;
-    const auto measure = cargo::measure_packing(make_tank(s), io::read_checkpoint(*source).particles);
-    return measure.samples > 0 ? std::optional<double>(measure.solid_fraction) : std::nullopt;
+    return cargo::measure_packing(make_tank(s), io::read_checkpoint(*source).particles);
 }
 
 std::unique_ptr<cargo::CargoModel> make_cargo_model(const Scenario& s, SettledCargo settled) {

@@ -7,6 +7,7 @@
 #include "cargodyn/cargo/cargo_model.hpp"
 #include "cargodyn/cargo/lattice_fill.hpp"
 #include "cargodyn/cargo/liquid_cargo.hpp"
+#include "cargodyn/cargo/packing.hpp"
 #include "cargodyn/cargo/particle_cargo.hpp"
 #include "cargodyn/cargo/prescribed_motion.hpp"
 #include "cargodyn/scenario/scenario.hpp"
@@ -51,10 +52,11 @@ std::filesystem::path settled_cache_file(const scenario::Scenario& s);
 /// settle now (and cache the result).
 SettledCargo make_settled_cargo(const scenario::Scenario& s, bool quiet);
 
-/// The solid fraction of the settled granular bed (cargo::measure_packing) when the scenario's
+/// The packing of the settled granular bed (cargo::measure_packing) when the scenario's
 /// checkpoint or the settled-state cache holds it; nothing when the cargo is not granular or is
 /// not settled yet. `source` receives the file it was measured from.
-std::optional<double> settled_solid_fraction(const scenario::Scenario& s, std::filesystem::path* source = nullptr);
+std::optional<cargo::PackingMeasure> settled_packing(const scenario::Scenario& s,
+                                                     std::filesystem::path* source = nullptr);
 
 /// The scenario's cargo model from its settled state: the settled particles themselves, or for
 /// model = "rigid" their rigid twin (same mass, centre of gravity and inertia), for model =
