@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 
 namespace cargodyn::cargo {
@@ -221,8 +222,12 @@ particles::ParticleSet pour(const geometry::TriangleMesh& tank, const FillSpec& 
     std::vector<std::size_t> left = counts;
     std::mt19937_64 rng(fill.seed);
     particles::ParticleSet set;
-    constexpr int max_rounds = 12;
-    for (int round = 0; round < max_rounds; ++round) {
+    // the room above a settled bed is refilled in rounds; when three rounds in a row each place
+    // under 5 % of what is left, the bed has no room for the rest
+    int stalled = 0;
+    for (int round = 0; stalled < 3; ++round) {
+        std::size_t before = 0;
+        for (auto k : left) before += k;
         std::size_t placed = 0;
         for (int r = 0; r < n; ++r) {
             const std::size_t got = place_at_random(parts[r], fill, left[r], set, rng);
@@ -233,7 +238,7 @@ particles::ParticleSet pour(const geometry::TriangleMesh& tank, const FillSpec& 
         settle(cargo, settling, on_sample);
         set = cargo.particles();
         if (std::all_of(left.begin(), left.end(), [](std::size_t k) { return k == 0; })) return set;
-        if (placed == 0) break;
+        stalled = 20 * placed < before ? stalled + 1 : 0;
     }
     std::size_t missing = 0;
     for (auto k : left) missing += k;
@@ -251,14 +256,25 @@ PourResult pour_to_solid_fraction(const geometry::TriangleMesh& tank, const Fill
     const auto counts = poured_counts(tank, fill, spec.solid_fraction);
     PourResult best;
     double best_error = std::numeric_limits<double>::infinity();
-    const auto attempt = [&](double friction) {
+    // one deposition; nothing when its bed is too loose to hold the spheres in the tank (then
+    // it is looser than wanted, since the wanted bed fits by the count's construction)
+    const auto attempt = [&](double friction) -> std::optional<double> {
         const double done = static_cast<double>(best.attempts.size());
         const auto sample = [&](double t) {
             if (on_sample) on_sample(done + std::min(t / settling.max_time, 1.0));
         };
+        particles::ParticleSet deposited;
+        try {
+            deposited = pour(tank, fill, counts, config, dt, settling, friction, sample);
+        } catch (const GeometryError&) {
+            if (friction == 0.0) throw;  // not even the densest bed fits
+            best.attempts.push_back({friction, std::numeric_limits<double>::quiet_NaN()});
+            if (on_attempt) on_attempt(best.attempts.back());
+            return std::nullopt;
+        }
         // deposit at the fill friction, then let the material's own friction take over: the
         // fresh contacts start without the tangential springs that held the loosest arches
-        ParticleCargo cargo(tank, pour(tank, fill, counts, config, dt, settling, friction, sample), config, dt);
+        ParticleCargo cargo(tank, std::move(deposited), config, dt);
         settle(cargo, settling, sample);
         auto set = cargo.particles();
         const PackingMeasure measured = measure_packing(tank, set);
@@ -282,35 +298,41 @@ PourResult pour_to_solid_fraction(const geometry::TriangleMesh& tank, const Fill
     // in which the fall is nearly straight
     double s_lo = 0.0, s_hi = 1.0;
     const auto friction_at = [&](double s) { return spec.max_friction * s * s; };
-    const double dense = attempt(0.0);
+    const double dense = *attempt(0.0);
     if (best_error <= spec.tolerance) return best;
     if (spec.solid_fraction > dense)
         throw SimulationError(fmt::format(
             "solid fraction {} not reached: the densest poured bed (fill friction 0) has {:.4f}",
             spec.solid_fraction, dense));
-    const double loose = attempt(spec.max_friction);
+    const auto loose = attempt(spec.max_friction);
     if (best_error <= spec.tolerance) return best;
-    if (spec.solid_fraction < loose)
+    if (loose && spec.solid_fraction < *loose)
         throw SimulationError(fmt::format(
             "solid fraction {} not reached: the loosest poured bed (fill friction {}) has {:.4f}",
-            spec.solid_fraction, spec.max_friction, loose));
-    double phi_lo = dense, phi_hi = loose;
+            spec.solid_fraction, spec.max_friction, *loose));
+    // NaN: the loose end did not fit, and bisection takes the bracket's middle
+    double phi_lo = dense, phi_hi = loose.value_or(std::numeric_limits<double>::quiet_NaN());
     while (static_cast<int>(best.attempts.size()) < spec.max_attempts) {
         // regula falsi in s, kept inside the bracket's middle half so that the bracket shrinks
-        double t = (phi_lo - spec.solid_fraction) / (phi_lo - phi_hi);
-        t = std::clamp(t, 0.2, 0.8);
+        const double t = std::isnan(phi_hi) ? 0.5
+                                            : std::clamp((phi_lo - spec.solid_fraction) / (phi_lo - phi_hi), 0.2, 0.8);
         const double s = s_lo + t * (s_hi - s_lo);
-        const double phi = attempt(friction_at(s));
+        const auto phi = attempt(friction_at(s));
         if (best_error <= spec.tolerance) return best;
-        if (phi > spec.solid_fraction)
-            s_lo = s, phi_lo = phi;
+        if (phi && *phi > spec.solid_fraction)
+            s_lo = s, phi_lo = *phi;
         else
-            s_hi = s, phi_hi = phi;
+            s_hi = s, phi_hi = phi.value_or(std::numeric_limits<double>::quiet_NaN());
     }
+    const bool some_did_not_fit = std::any_of(best.attempts.begin(), best.attempts.end(),
+                                              [](const PourAttempt& a) { return std::isnan(a.solid_fraction); });
     throw SimulationError(fmt::format(
-        "solid fraction {} not reached within {} within {} depositions: the closest was {:.4f} at fill "
-        "friction {:.3f}",
-        spec.solid_fraction, spec.tolerance, spec.max_attempts, best.solid_fraction, best.fill_friction));
+        "solid fraction {} not reached within {} in {} depositions: the closest was {:.4f} at fill "
+        "friction {:.3f}{}",
+        spec.solid_fraction, spec.tolerance, spec.max_attempts, best.solid_fraction, best.fill_friction,
+        some_did_not_fit ? "; looser beds did not fit in the tank (the count assumes the interior's packing "
+                           "all through, and the looser layers at the walls need room: a lower fill)"
+                         : ""));
 }
 
 }  // namespace cargodyn::cargo

@@ -45,7 +45,7 @@ struct PourSpec {
 
 struct PourAttempt {
     double fill_friction = 0.0;
-    double solid_fraction = 0.0;
+    double solid_fraction = 0.0;  ///< NaN: a bed this loose did not hold the spheres in the tank
 };
 
 struct PourResult {

@@ -14,6 +14,7 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
@@ -323,7 +324,11 @@ particles::ParticleSet initial_bed(const Scenario& s, const geometry::TriangleMe
     const auto poured = cargo::pour_to_solid_fraction(
         tank, make_fill(s), config, dt, params, spec,
         [&](const cargo::PourAttempt& a) {
-            if (!quiet)
+            if (quiet) return;
+            if (std::isnan(a.solid_fraction))
+                fmt::print(stderr, "\npour: at fill friction {:.3f} the bed is too loose to hold the spheres\n",
+                           a.fill_friction);
+            else
                 fmt::print(stderr, "\npour: fill friction {:.3f} gives solid fraction {:.4f}\n", a.fill_friction,
                            a.solid_fraction);
         },
