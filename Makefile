@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build install demo test bench validate validation-table paper rollover reduced studies clean
+.PHONY: all deps configure build install demo test bench validate validation-table paper rollover reduced studies converge clean
 
 all: build
 
@@ -65,6 +65,14 @@ reduced: build
 # STUDY=studies/braking_fill_level.toml runs one of the particle studies (hours)
 studies: build
 	@for f in $(or $(STUDY),studies/quick/*.toml); do \
+	  $(BUILD)/cargodyn study $$f -o results/studies/$$(basename $$f .toml) --workers $(JOBS) || exit 1; done
+
+# Issue 17's convergence and softening studies of the granulate (docs/results.md, "How sure are
+# these numbers?"): braking LC3 and the 17.5 m/s lane change at sphere radius 5, 3.5 and 2.5 cm,
+# and at Young's modulus 2e7 and 2e8 Pa (about 1.5 hours on two cores)
+converge: build
+	@for f in studies/softening_braking.toml studies/softening_lane_change.toml \
+	          studies/converge_granular_braking.toml studies/converge_granular_lane_change.toml; do \
 	  $(BUILD)/cargodyn study $$f -o results/studies/$$(basename $$f .toml) --workers $(JOBS) || exit 1; done
 
 clean:

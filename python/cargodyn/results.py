@@ -25,6 +25,7 @@ def _read_csv(path):
 
 class Result:
     """One run folder: `timeseries` and `units` (timeseries.csv), `summary` (summary.json, a dict),
+    `settle` and `cosim` (settle.json and cosim.json, dicts, empty where the run has none),
     `table(name)` for its other CSV files (cargo_wrench, ...), and `metrics()`, the numbers a study
     tabulates."""
 
@@ -34,7 +35,16 @@ class Result:
             raise FileNotFoundError(f"{path}: not a finished run folder (no summary.json)")
         with open(os.path.join(self.path, "summary.json")) as f:
             self.summary = json.load(f)
+        self.settle = self._optional_json("settle.json")
+        self.cosim = self._optional_json("cosim.json")
         self._tables = {}
+
+    def _optional_json(self, name):
+        file = os.path.join(self.path, name)
+        if not os.path.isfile(file):
+            return {}
+        with open(file) as f:
+            return json.load(f)
 
     def table(self, name):
         """({column: array}, {column: unit}) of NAME.csv in the run folder."""
@@ -62,8 +72,10 @@ class Result:
 
     def metrics(self):
         """Every number of summary.json (nested ones as "peak_load_transfer_ratio.rear"; true/false
-        as 1/0; provenance left out), and for a vehicle run the derived min_rear_fz_ratio (the
-        smallest rear wheel load over its static value) and rear_locked (1 when a rear wheel locked)."""
+        as 1/0; provenance left out), those of settle.json and cosim.json as "settle.NAME" and
+        "cosim.NAME" (settle.solid_fraction, cosim.wall_time_s, cosim.particles), and for a vehicle
+        run the derived min_rear_fz_ratio (the smallest rear wheel load over its static value) and
+        rear_locked (1 when a rear wheel locked)."""
         out = {}
 
         def walk(prefix, value):
@@ -76,6 +88,8 @@ class Result:
                 out[prefix] = float(value)
 
         walk("", {k: v for k, v in self.summary.items() if k != "provenance"})
+        walk("settle", {k: v for k, v in self.settle.items() if k not in ("inertia_about_cog_kg_m2", "cog_m")})
+        walk("cosim", self.cosim)
         series = self.timeseries
         rear = [series[c] for c in ("rear_left_fz_norm", "rear_right_fz_norm") if c in series]
         if rear:
