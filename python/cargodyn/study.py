@@ -232,11 +232,13 @@ def load_study(file):
 
 
 def _format(value):
-    """A value as part of a variant's name: 0.6 -> "0.6", [-2.0, 0.0, 0.0] -> "-2-0-0"."""
+    """A value as part of a variant's name: 0.6 -> "0.6", 2e7 -> "2e7", 1e-5 -> "1e-5",
+    [-2.0, 0.0, 0.0] -> "-2-0-0" (a run's name takes letters, digits, '_', '-' and '.')."""
     if isinstance(value, bool):
         return str(value).lower()
     if isinstance(value, float):
-        return f"{value:g}"
+        mantissa, e, exponent = f"{value:g}".partition("e")
+        return f"{mantissa}e{int(exponent)}" if e else mantissa
     if isinstance(value, list):
         return "-".join(_format(v) for v in value)
     return re.sub(r"[^A-Za-z0-9.-]+", "-", str(value)).strip("-")

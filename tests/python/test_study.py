@@ -98,6 +98,8 @@ class LocalStudy(TempTest):
         self.assertEqual(len(rows), 8)
         self.assertEqual({(v["cargo.fill_fraction"], v["@fill_percent"]) for _, v in rows}, {(0.3, 30), (0.4, 40)})
         self.assertEqual(rows[0][0], "fill_percent-30_fill_fraction-0.3_acceleration--1-0-0")
+        # numbers in exponent form keep to a run name's letters: 2e7, not 2e+07
+        self.assertEqual([study._format(v) for v in (2e7, 1e-5, 12.5)], ["2e7", "1e-5", "12.5"])
         variants = study.make_variants(s)
         self.assertEqual(variants[0].scenario.get("cargo.fill_fraction"), 0.3)
         self.assertEqual(variants[0].scenario.get("run.name"), rows[0][0])
