@@ -60,9 +60,6 @@ void in_run_directory(const scenario::Scenario& s, const std::filesystem::path& 
     dir.commit();
 }
 
-}  // namespace
-
-namespace {
 /// The settled bed's solid fraction, when the cache (or the scenario's checkpoint) holds it.
 std::string packing_line(const scenario::Scenario& s) {
     if (!s.has_cargo || s.cargo.settles_as == scenario::CargoModelKind::liquid) return "";
@@ -75,6 +72,7 @@ std::string packing_line(const scenario::Scenario& s) {
     return fmt::format("packing   settled solid fraction {:.4f} (measured in {})\n", packing->solid_fraction,
                        source.string());
 }
+
 }  // namespace
 
 std::string check_report(const scenario::Scenario& s) {

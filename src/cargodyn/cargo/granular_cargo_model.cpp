@@ -1,7 +1,6 @@
 #include "cargodyn/cargo/granular_cargo_model.hpp"
 
 #include "cargodyn/cargo/packing.hpp"
-
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/io/checkpoint.hpp"
 #include "cargodyn/io/vtk_writer.hpp"

@@ -225,7 +225,7 @@ particles::ParticleSet pour(const geometry::TriangleMesh& tank, const FillSpec& 
     // the room above a settled bed is refilled in rounds; when three rounds in a row each place
     // under 5 % of what is left, the bed has no room for the rest
     int stalled = 0;
-    for (int round = 0; stalled < 3; ++round) {
+    while (stalled < 3) {
         std::size_t before = 0;
         for (auto k : left) before += k;
         std::size_t placed = 0;
@@ -256,8 +256,8 @@ PourResult pour_to_solid_fraction(const geometry::TriangleMesh& tank, const Fill
     const auto counts = poured_counts(tank, fill, spec.solid_fraction);
     PourResult best;
     double best_error = std::numeric_limits<double>::infinity();
-    // one deposition; nothing when its bed is too loose to hold the spheres in the tank (then
-    // it is looser than wanted, since the wanted bed fits by the count's construction)
+    // one deposition; nothing when its bed is too loose to hold the spheres in the tank, which
+    // the search takes as looser than wanted (a looser bed needs more room)
     const auto attempt = [&](double friction) -> std::optional<double> {
         const double done = static_cast<double>(best.attempts.size());
         const auto sample = [&](double t) {
@@ -313,7 +313,7 @@ PourResult pour_to_solid_fraction(const geometry::TriangleMesh& tank, const Fill
     // NaN: the loose end did not fit, and bisection takes the bracket's middle
     double phi_lo = dense, phi_hi = loose.value_or(std::numeric_limits<double>::quiet_NaN());
     while (static_cast<int>(best.attempts.size()) < spec.max_attempts) {
-        // regula falsi in s, kept inside the bracket's middle half so that the bracket shrinks
+        // regula falsi in s, kept inside the bracket's middle 60 % so that the bracket shrinks
         const double t = std::isnan(phi_hi) ? 0.5
                                             : std::clamp((phi_lo - spec.solid_fraction) / (phi_lo - phi_hi), 0.2, 0.8);
         const double s = s_lo + t * (s_hi - s_lo);
