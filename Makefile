@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build install demo test bench validate validation-table paper rollover reduced studies converge clean
+.PHONY: all deps configure build install demo test bench validate validation-table paper rollover reduced studies converge slosh clean
 
 all: build
 
@@ -74,6 +74,14 @@ converge: build
 	@for f in studies/softening_braking.toml studies/softening_lane_change.toml \
 	          studies/converge_granular_braking.toml studies/converge_granular_lane_change.toml; do \
 	  $(BUILD)/cargodyn study $$f -o results/studies/$$(basename $$f .toml) --workers $(JOBS) || exit 1; done
+
+# Issue 17's sloshing free decay (docs/results.md, "Sloshing: frequency and damping against the
+# spacing"): the first mode along and across the cube and across the cylinder at SPH spacings
+# 0.1, 0.07 and 0.05 m, fitted into results/slosh/ (hours on two cores, most of it at 0.05 m)
+slosh: build
+	@for f in studies/slosh_decay_*.toml; do \
+	  $(BUILD)/cargodyn study $$f -o results/studies/$$(basename $$f .toml) --workers $(JOBS) || exit 1; done
+	@/usr/bin/python3 scripts/slosh-decay --cargodyn $(BUILD)/cargodyn -o results/slosh results/studies/slosh_decay_*
 
 clean:
 	@rm -rf $(BUILD)

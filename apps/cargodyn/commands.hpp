@@ -43,9 +43,10 @@ int compare(const std::vector<std::filesystem::path>& run_dirs, const std::files
             const CommonOptions& options);
 int report(const std::vector<std::filesystem::path>& run_dirs, const CommonOptions& options);
 /// `cargodyn fit-reduced`: a reduced model of the runs' cargo (`modes` per direction for a
-/// liquid) written to `out` (docs/models/reduced_cargo.md).
+/// liquid) written to `out` (docs/models/reduced_cargo.md); for a liquid, `report` (if not
+/// empty) receives the fitted modes against the theory's as JSON (the sloshing studies read it).
 int fit_reduced(const std::vector<std::filesystem::path>& run_dirs, const std::filesystem::path& out, int modes,
-                const CommonOptions& options);
+                const std::filesystem::path& report, const CommonOptions& options);
 
 /// `cargodyn study`: what to run and where (python/cargodyn/study.py, docs/studies.md).
 struct StudyOptions {

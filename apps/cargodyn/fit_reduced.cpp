@@ -4,6 +4,7 @@
 #include "commands.hpp"
 
 #include "cargodyn/core/error.hpp"
+#include "cargodyn/io/json_writer.hpp"
 #include "cargodyn/io/run_directory.hpp"
 #include "cargodyn/scenario/reduced_tables.hpp"
 #include "cargodyn/setup/reduced_fit.hpp"
@@ -51,17 +52,61 @@ std::string liquid_comment(const setup::LiquidFit& fit, int modes) {
     return s + "# The whole tank's modes, shared out by the compartments' masses.\n";
 }
 
+io::JsonValue mode_json(const cargo::SloshMode& m, bool fitted) {
+    io::JsonValue o = io::JsonValue::object();
+    o["frequency_hz"] = m.frequency / (2.0 * std::numbers::pi);
+    o["mass_kg"] = m.mass;
+    o["height_m"] = m.height;
+    if (fitted) o["damping_ratio"] = m.damping_ratio;
+    return o;
+}
+
+/// The liquid fit's head as JSON: per direction the fitted modes, the theory's and the ratios.
+io::JsonValue liquid_report(const setup::LiquidFit& fit) {
+    io::JsonValue report = io::JsonValue::object();
+    io::JsonValue& directions = report["directions"];
+    directions = io::JsonValue::array();
+    for (const auto& d : fit.directions) {
+        io::JsonValue o = io::JsonValue::object();
+        o["direction"] = d.direction;
+        o["force_residual"] = d.force_residual;
+        o["moment_residual"] = d.moment_residual;
+        o["theory_note"] = d.theory_note;
+        io::JsonValue& modes = o["modes"];
+        modes = io::JsonValue::array();
+        for (std::size_t n = 0; n < d.fitted.size(); ++n) {
+            io::JsonValue m = io::JsonValue::object();
+            m["fitted"] = mode_json(d.fitted[n], true);
+            if (n < d.theory.size()) {
+                m["theory"] = mode_json(d.theory[n], false);
+                m["frequency_ratio"] = d.fitted[n].frequency / d.theory[n].frequency;
+                m["mass_ratio"] = d.fitted[n].mass / d.theory[n].mass;
+            }
+            modes.push_back(std::move(m));
+        }
+        io::JsonValue& runs = o["runs"];
+        runs = io::JsonValue::array();
+        for (const auto& r : d.runs) runs.push_back(r.string());
+        directions.push_back(std::move(o));
+    }
+    return report;
+}
+
 }  // namespace
 
 int fit_reduced(const std::vector<std::filesystem::path>& run_dirs, const std::filesystem::path& out, int modes,
-                const CommonOptions& options) {
+                const std::filesystem::path& report, const CommonOptions& options) {
     std::vector<setup::FitRun> runs;
     for (const auto& d : run_dirs) runs.push_back(setup::read_fit_run(d));
     const bool liquid = runs.front().scenario.cargo.settles_as == scenario::CargoModelKind::liquid;
+    if (!liquid && !report.empty())
+        throw ScenarioError(fmt::format("fit-reduced --report {}: a report is written for a liquid fit only; "
+                                        "{} carries granulate", report.string(), run_dirs.front().string()));
     std::string text;
     if (liquid) {
         const setup::LiquidFit fit = setup::fit_liquid(runs, modes);
         text = scenario::fitted_file_text(liquid_comment(fit, modes), fit.compartments, fit.inertia_factors);
+        if (!report.empty()) io::write_json_file(report, liquid_report(fit));
     } else {
         const setup::GranularFit fit = setup::fit_granular(runs);
         const std::string comment = fmt::format(

@@ -62,10 +62,12 @@ int main(int argc, char** argv) {
     report->add_option("run_dirs", run_dirs, "run directories")->required();
 
     int modes = 2;
+    std::filesystem::path fit_report;
     auto* fit = cli.add_subcommand("fit-reduced", "fit a reduced cargo model to particle runs (docs/models/reduced_cargo.md)");
     fit->add_option("run_dirs", run_dirs, "prescribed-motion runs of one cargo (scenarios/fit/)")->required();
     fit->add_option("-o,--output", out, "the fitted-model file to write (TOML)")->required();
     fit->add_option("--modes", modes, "liquid: modes per direction (default 2)")->check(CLI::Range(1, 5));
+    fit->add_option("--report", fit_report, "liquid: also write the fitted modes against theory as JSON");
 
     app::StudyOptions study_options;
     auto* study = cli.add_subcommand("study", "run a study: a scenario's keys varied over many runs, on a local pool "
@@ -94,7 +96,7 @@ int main(int argc, char** argv) {
         if (*fmu) return app::fmu(scenario, out, fmi_version, portable, common);
         if (*compare) return app::compare(run_dirs, out, common);
         if (*report) return app::report(run_dirs, common);
-        if (*fit) return app::fit_reduced(run_dirs, out, modes, common);
+        if (*fit) return app::fit_reduced(run_dirs, out, modes, fit_report, common);
         if (*study) return app::study(study_options, common);
     } catch (const Error& e) {
         fmt::print(stderr, "cargodyn: error: {}\n", e.what());

@@ -76,8 +76,8 @@ struct LiquidConfig {
     double gamma = 7.0;                  ///< Tait exponent [-]
     std::string kernel = "wendland_c2";  ///< a keyword of sph::kernel_keywords()
     double smoothing_ratio = 1.5;        ///< h / dx [-]
-    double artificial_viscosity = 0.02;  ///< Monaghan alpha [-]
-    double density_diffusion = 0.1;      ///< delta-SPH delta, 0 = off [-]
+    double artificial_viscosity = 0.01;  ///< Monaghan alpha [-]
+    double density_diffusion = 0.02;     ///< delta-SPH delta, 0 = off [-]
     double kinematic_viscosity = 0.0;    ///< laminar nu, 0 = off [m^2/s]
     double courant = 0.3;                ///< step-size factor C [-]
     std::string wall = "boundary_particles";  ///< a keyword of sph::wall_method_keywords()

@@ -1,7 +1,8 @@
 // Fixed boundary particles sampled from the tank mesh for the generalised wall boundary condition
 // of Adami, Hu & Adams 2012 (J. Comput. Phys. 231:7057, eqs. 22-28): layers of particles behind
-// each compartment's walls, on the compartment's fill lattice, whose pressure is extrapolated from
-// the fluid each evaluation. Reference: docs/models/sph.md, "Walls".
+// each compartment's walls, from the compartment's fill lattice moved along the wall normal to
+// the layers' mid-planes, whose pressure is extrapolated from the fluid each evaluation.
+// Reference: docs/models/sph.md, "Walls".
 #pragma once
 
 #include "cargodyn/core/model_parameter.hpp"
@@ -18,11 +19,18 @@ namespace cargodyn::sph {
 /// Positions of the boundary particles and the compartment each belongs to.
 struct BoundaryParticles {
     static constexpr std::string_view keyword = "boundary_particles";  ///< wall = "..."
-    /// The method has no scenario parameters of its own (its backstop takes the penalty's).
+    /// The method's scenario parameters (its backstop takes the penalty's).
     struct Parameters {
+        /// Share of the viscous pair terms (artificial and laminar) that act between fluid and
+        /// boundary particles: 1 a no-slip wall (Adami et al. 2012), 0 a free-slip wall, whose
+        /// pairs carry pressure only (sph.md, "Walls", eq. W7) [-].
+        double wall_viscosity_factor = 0.0;
         bool operator==(const Parameters&) const = default;
     };
-    static constexpr std::array<NumberParameter<Parameters>, 0> parameters{};
+    static constexpr std::array<NumberParameter<Parameters>, 1> parameters = {{
+        {.key = "wall_viscosity_factor", .member = &Parameters::wall_viscosity_factor,
+         .max = 1.0, .min_open = false},
+    }};
 
     std::vector<Vec3> x;                ///< [m, tank frame], static in the tank frame
     std::vector<std::uint16_t> region;  ///< compartment (mesh region) index
@@ -41,7 +49,12 @@ struct CompartmentLattice {
 CompartmentLattice compartment_lattice(const geometry::TriangleMesh& part, double spacing);
 
 /// Sites of each compartment's lattice, extended outwards, that lie outside the compartment,
-/// within `thickness` [m] of its surface and inside no other compartment.
+/// within `thickness` [m] of its surface and inside no other compartment. A site behind a face
+/// (within 15 deg of its normal) is moved along the normal to the distance (n + 1/2) dx of its
+/// layer n: lattice-aligned flat walls keep their sites, curved and oblique ones get smooth
+/// layers instead of a staircase (which raised a cylinder's sloshing frequency by 3.6 % and
+/// doubled its damping at 20 spacings per radius, sph.md, "Walls"); sites off sharp edges and
+/// corners stay on the lattice.
 BoundaryParticles sample_boundary(const geometry::TriangleMesh& mesh, double spacing,
                                   double thickness);
 

@@ -329,14 +329,17 @@ void SphStep::boundary_rates(const ParticleSet& set, const FluidState& fluid, co
     const double support2 = kernel.support_radius * kernel.support_radius;
     const double eta2 = 0.01 * h * h;
     const double c0 = eos_.speed_of_sound;
-    const double alpha = config_.artificial_viscosity;
-    const double nu = config_.kinematic_viscosity;
+    // the viscous terms scaled by the wall's share: 1 no-slip, 0 free slip (sph.md, eq. W7)
+    const double wall_share =
+        std::get<BoundaryParticles::Parameters>(config_.wall_parameters).wall_viscosity_factor;
+    const double alpha = wall_share * config_.artificial_viscosity;
+    const double nu = wall_share * config_.kinematic_viscosity;
     const double volume = config_.spacing * config_.spacing * config_.spacing;
     double max_mu = max_mu_;
 
     // fluid-boundary pairs: the pair terms of pair_rates with the boundary particle at rest in
-    // the tank frame (v_w = 0, no-slip for the viscous terms), its pressure from eq. 27 and no
-    // density diffusion; the reaction acts on the tank at x_w (sph.md, eq. W6)
+    // the tank frame (v_w = 0: no-slip for the viscous terms at share 1), its pressure from
+    // eq. 27 and no density diffusion; the reaction acts on the tank at x_w (sph.md, eq. W6)
 #pragma omp parallel for schedule(dynamic, 128) reduction(max : max_mu)
     for (std::size_t i = 0; i < n; ++i) {
         const double rho_i = fluid.density[i];

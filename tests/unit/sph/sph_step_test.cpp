@@ -109,6 +109,42 @@ TEST(BoundaryParticles, ThreeLayersBehindEveryWallOfABox) {
         EXPECT_FALSE((p.cwiseAbs().array() < Vec3(0.05, 0.025, 0.04).array()).all());
 }
 
+/// Wall force on the tank of three layers of liquid at rest density x 1.001 (a uniform pressure)
+/// sliding along x at 0.1 m/s over the floor of a box, at the given wall viscosity share.
+Vec3 sliding_layer_wall_force(double wall_share) {
+    const double dx = 0.01;
+    const auto tank = geometry::make_box_tank(0.1, 0.05, 0.08, 1, 0.0);
+    SphConfig c;
+    c.spacing = dx;
+    c.speed_of_sound = 10.0;
+    std::get<BoundaryParticles::Parameters>(c.wall_parameters).wall_viscosity_factor = wall_share;
+    particles::ParticleSet set;
+    FluidState fluid;
+    for (int i = 0; i < 10; ++i)
+        for (int j = 0; j < 5; ++j)
+            for (int k = 0; k < 3; ++k) {
+                set.add(Vec3(-0.045 + i * dx, -0.02 + j * dx, -0.035 + k * dx), dx, 1000.0);
+                set.mass.back() = c.particle_mass();
+                set.v.back() = Vec3(0.1, 0.0, 0.0);
+                fluid.density.push_back(1001.0);
+            }
+    SphStep step(c, tank);
+    step.prime(set, fluid, FrameLoads{});
+    return step.wall_wrench().force;
+}
+
+// The free-slip wall (eq. W7, share 0) passes pressure only, normal to the wall: by the layer's
+// mirror symmetry in x its wall force along x vanishes to round-off (1e-9 of the normal force).
+// The no-slip wall (share 1) drags the wall along with the liquid: at least 1e-3 of the normal
+// force (measured: 0.06), so the share is not ignored.
+TEST(BoundaryParticles, FreeSlipWallTakesNoTangentialForceAndNoSlipWallDoes) {
+    const Vec3 free_slip = sliding_layer_wall_force(0.0);
+    const Vec3 no_slip = sliding_layer_wall_force(1.0);
+    ASSERT_GT(std::abs(free_slip.z()), 0.0);
+    EXPECT_LT(std::abs(free_slip.x()), 1e-9 * std::abs(free_slip.z()));
+    EXPECT_GT(no_slip.x(), 1e-3 * std::abs(no_slip.z()));
+}
+
 TEST(SphConfig, RejectsOutOfRangeValues) {
     SphConfig c;
     c.speed_of_sound = 0.0;
