@@ -75,6 +75,15 @@ TEST_F(ReducedCli, FitsTheBedToParticleRunsAndRunsWithTheFit) {
     EXPECT_LE(std::stod(m[2]), std::stod(m[1]));
     EXPECT_NE(text.find("kind = \"granular\""), std::string::npos);
 
+    // the report is a liquid's: asked of a granulate, the fit stops before it starts
+    const auto report = dir_ / "bed.json";
+    const auto refused = run_cli("fit-reduced " + (dir_ / "along").string() + " -o " + (dir_ / "again.toml").string() +
+                                 " --report " + report.string());
+    EXPECT_NE(refused.exit_code, 0);
+    EXPECT_NE(refused.output.find("a report is written for a liquid fit only"), std::string::npos) << refused.output;
+    EXPECT_FALSE(fs::exists(report));
+    EXPECT_FALSE(fs::exists(dir_ / "again.toml"));
+
     const auto reduced = bed("reduced", "[-6.0, 0.0, 0.0]", "0.2", "reduced",
                              "[cargo.reduced]\nparameters = \"" + fitted.string() + "\"\n");
     const auto r = run_cli("run -q " + reduced.string() + " -o " + (dir_ / "reduced_run").string());
@@ -133,8 +142,9 @@ TEST_F(ReducedCli, AnStlTanksLiquidIsFittedAndRunsWithTheFit) {
     EXPECT_FALSE(fs::exists(dir_ / "no_fit"));
 
     const auto fitted = dir_ / "stl_fit.toml";
+    const auto report = dir_ / "stl_fit.json";
     r = run_cli("fit-reduced --modes 1 " + (dir_ / "along").string() + " " + (dir_ / "across").string() + " -o " +
-                fitted.string());
+                fitted.string() + " --report " + report.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::string text = read_file(fitted);
     std::smatch m;
@@ -142,6 +152,12 @@ TEST_F(ReducedCli, AnStlTanksLiquidIsFittedAndRunsWithTheFit) {
                                                       "[-0-9.]+ m \\(ratios ([0-9.]+), ([0-9.]+)\\)")))
         << text;
     EXPECT_NEAR(std::stod(m[1]), 1.0, 0.10) << text;
+    // the report has the same fit: its first direction's first frequency ratio is the head's
+    const std::string json = read_file(report);
+    std::smatch j;
+    ASSERT_TRUE(std::regex_search(json, j, std::regex("\"frequency_ratio\": ([0-9.eE+-]+)"))) << json;
+    EXPECT_NEAR(std::stod(j[1]), std::stod(m[1]), 1e-4) << json;
+    EXPECT_NE(json.find("\"direction\": \"along\""), std::string::npos) << json;
 
     const auto with_fit = write("stl_fitted.toml", stl_water("stl_fitted", "reduced",
                                                              "[cargo.reduced]\nparameters = \"" + fitted.string() + "\"\n"));
