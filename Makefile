@@ -67,17 +67,19 @@ studies: build
 	@for f in $(or $(STUDY),studies/quick/*.toml); do \
 	  $(BUILD)/cargodyn study $$f -o results/studies/$$(basename $$f .toml) --workers $(JOBS) || exit 1; done
 
-# Issue 17's convergence and softening studies of the granulate (docs/results.md, "How sure are
-# these numbers?"): braking LC3 and the 17.5 m/s lane change at sphere radius 5, 3.5 and 2.5 cm,
-# and at Young's modulus 2e7 and 2e8 Pa (about 1.5 hours on two cores)
+# Issue 17's convergence and softening studies (docs/results.md, "How sure are these numbers?"):
+# braking LC3 and the 17.5 m/s lane change with granulate at sphere radius 5, 3.5 and 2.5 cm and
+# at Young's modulus 2e7 and 2e8 Pa (about 1.5 hours on two cores), and with water at SPH spacing
+# 0.1, 0.07 and 0.05 m (several hours, most of it at 0.05 m)
 converge: build
 	@for f in studies/softening_braking.toml studies/softening_lane_change.toml \
-	          studies/converge_granular_braking.toml studies/converge_granular_lane_change.toml; do \
+	          studies/converge_granular_braking.toml studies/converge_granular_lane_change.toml \
+	          studies/converge_liquid_lane_change.toml studies/converge_liquid_braking.toml; do \
 	  $(BUILD)/cargodyn study $$f -o results/studies/$$(basename $$f .toml) --workers $(JOBS) || exit 1; done
 
-# Issue 17's sloshing free decay (docs/results.md, "Sloshing: frequency and damping against the
-# spacing"): the first mode along and across the cube and across the cylinder at SPH spacings
-# 0.1, 0.07 and 0.05 m, fitted into results/slosh/ (hours on two cores, most of it at 0.05 m)
+# Issue 17's sloshing free decay (docs/results.md, "Sloshing: frequency and damping"): the first
+# mode along and across the cube and across the cylinder at SPH spacings 0.1, 0.07 and 0.05 m,
+# fitted into results/slosh/ (hours on two cores, most of it at 0.05 m)
 slosh: build
 	@for f in studies/slosh_decay_*.toml; do \
 	  $(BUILD)/cargodyn study $$f -o results/studies/$$(basename $$f .toml) --workers $(JOBS) || exit 1; done

@@ -43,7 +43,9 @@ BoundaryParticles sample_boundary(const geometry::TriangleMesh& mesh, double dx,
             double best = std::numeric_limits<double>::max();
             Closest out{p, Vec3::UnitZ()};
             for (const auto& t : part.triangles) {
-                const Vec3 &a = part.vertices[t[0]], &b = part.vertices[t[1]], &c = part.vertices[t[2]];
+                const Vec3& a = part.vertices[t[0]];
+                const Vec3& b = part.vertices[t[1]];
+                const Vec3& c = part.vertices[t[2]];
                 const auto q = geometry::closest_point_on_triangle(p, a, b, c);
                 const double d2 = (q.point - p).squaredNorm();
                 if (d2 < best) best = d2, out = {q.point, (b - a).cross(c - a).normalized()};
@@ -51,12 +53,13 @@ BoundaryParticles sample_boundary(const geometry::TriangleMesh& mesh, double dx,
             return out;
         };
         // a site behind a face (within 15 deg of its normal, which takes in the seams of a
-        // polygonal cylinder of 24 sides or more) moves along the normal to the middle of its layer, (n + 1/2) dx
-        // behind the wall, so that a wall not aligned with the lattice is smooth rather than a
-        // staircase; a lattice-aligned flat wall's sites are there already. Sites off an edge or
-        // corner of the tank stay where they are: moved onto shells round a sharp edge they
-        // would crowd (two-dimensional boxes' sloshing went wrong by a factor of 4); off a right
-        // angle a site within 15 deg of a face normal is at most 0.05 dx from its layer's middle.
+        // polygonal cylinder of 24 sides or more) moves along the normal to the middle of its
+        // layer, (n + 1/2) dx behind the wall, so that a wall not aligned with the lattice is
+        // smooth rather than a staircase; a lattice-aligned flat wall's sites are there already.
+        // Sites further off an edge or corner stay where they are: moved onto shells round a
+        // sharp edge they would crowd it (two-dimensional boxes sloshed at four times their
+        // frequency); by a right-angled edge a site within 15 deg of a face normal moves by at
+        // most 0.05 dx.
         const double behind_a_face = std::cos(15.0 * std::numbers::pi / 180.0);
         for (int k = -layers; k < l.count[2] + layers; ++k)
             for (int j = -layers; j < l.count[1] + layers; ++j)
@@ -66,7 +69,8 @@ BoundaryParticles sample_boundary(const geometry::TriangleMesh& mesh, double dx,
                     const Closest c = closest(p);
                     const double d = (p - c.point).norm();
                     if (d >= thickness) continue;
-                    const bool face = d > 1e-9 * dx && std::abs((p - c.point).dot(c.normal)) > behind_a_face * d;
+                    const bool face =
+                        d > 1e-9 * dx && std::abs((p - c.point).dot(c.normal)) > behind_a_face * d;
                     const double layer = (std::floor(d / dx) + 0.5) * dx;
                     out.x.push_back(face ? Vec3(c.point + (p - c.point) * (layer / d)) : p);
                     out.region.push_back(static_cast<std::uint16_t>(r));

@@ -50,9 +50,9 @@ struct SphConfig {
     double gamma = 7.0;             ///< Tait exponent [-]
     double smoothing_ratio = 1.5;   ///< h / dx; 1.5 keeps lattice moments within 1e-3 [-]
     std::string kernel = std::string(WendlandC2::keyword);  ///< a keyword of kernel_keywords()
-    double artificial_viscosity = 0.01;  ///< Monaghan alpha [-]
+    double artificial_viscosity = 0.01;  ///< Monaghan alpha [-] (sph.md, "Dissipation")
     double kinematic_viscosity = 0.0;    ///< laminar nu (Morris 1997), 0 = off [m^2/s]
-    double density_diffusion = 0.02;     ///< delta-SPH coefficient delta, 0 = off [-]
+    double density_diffusion = 0.02;     ///< delta-SPH coefficient delta, 0 = off [-] (likewise)
     double courant = 0.3;                ///< C in dt = C min(dt_f, dt_cv, dt_nu) [-]; Monaghan 1994
     /// Wall method, a keyword of wall_method_keywords(): "boundary_particles" (Adami et al.
     /// 2012, the default chosen by validation, sph.md, "Walls") or "penalty" (particle-mesh

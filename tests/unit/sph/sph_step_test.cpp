@@ -136,7 +136,7 @@ Vec3 sliding_layer_wall_force(double wall_share) {
 // The free-slip wall (eq. W7, share 0) passes pressure only, normal to the wall: by the layer's
 // mirror symmetry in x its wall force along x vanishes to round-off (1e-9 of the normal force).
 // The no-slip wall (share 1) drags the wall along with the liquid: at least 1e-3 of the normal
-// force (measured: 0.06), so the share is not ignored.
+// force (measured: 0.028), so the share is not ignored.
 TEST(BoundaryParticles, FreeSlipWallTakesNoTangentialForceAndNoSlipWallDoes) {
     const Vec3 free_slip = sliding_layer_wall_force(0.0);
     const Vec3 no_slip = sliding_layer_wall_force(1.0);

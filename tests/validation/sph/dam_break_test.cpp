@@ -80,7 +80,8 @@ TEST(SphDamBreak, FrontFollowsMartinMoyceWithinTenPercentOnANoSlipFloor) {
     sph::SphConfig config = column_water();
     config.artificial_viscosity = 0.02;
     config.density_diffusion = 0.1;
-    std::get<sph::BoundaryParticles::Parameters>(config.wall_parameters).wall_viscosity_factor = 1.0;
+    auto& walls = std::get<sph::BoundaryParticles::Parameters>(config.wall_parameters);
+    walls.wall_viscosity_factor = 1.0;  // no-slip
     const std::vector<double> errors = front_errors(config);
     for (int k = 0; k < 11; ++k) {
         if (k >= first_held)
