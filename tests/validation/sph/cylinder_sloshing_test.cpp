@@ -16,7 +16,7 @@
 // 64-gon, with the boundary particles left on the lattice's staircase instead of smooth layers
 // the same liquid gave +3.6 % and 0.047, and the former no-slip walls with alpha = 0.02 and
 // delta = 0.1 +2.9 % and 0.088: both fail. The shipped cube, with flat walls, damps at below
-// 0.01 (docs/results.md, "Sloshing damping").
+// 0.01 (docs/results.md, "Sloshing: frequency and damping").
 #include "cargodyn/cargo/modal_fit.hpp"
 #include "cargodyn/cargo/sloshing_theory.hpp"
 #include "support/measured.hpp"
