@@ -150,7 +150,7 @@ void NeighborGrid::build(std::span<const Vec3> x, std::span<const double> radius
     }
     if (order == SlotOrder::gap) {
         order_rows_by_gap(x, radius);
-        reverse_offsets_.clear(), reverse_slots_.clear();
+        reverse_offsets_.clear(), reverse_partner_.clear();
     } else {
         gap_.clear();
         build_transpose();
@@ -183,15 +183,16 @@ void NeighborGrid::order_rows_by_gap(std::span<const Vec3> x, std::span<const do
 }
 
 void NeighborGrid::build_transpose() {
-    // for each particle the slots in which it is the partner, in slot order
+    // for each particle the owners of the slots in which it is the partner; slots run in owner
+    // order, so each row comes out ascending
     const std::size_t n = offsets_.size() - 1;
     reverse_offsets_.assign(n + 1, 0);
     for (std::uint32_t j : partner_) ++reverse_offsets_[j + 1];
     for (std::size_t i = 0; i < n; ++i) reverse_offsets_[i + 1] += reverse_offsets_[i];
-    reverse_slots_.resize(partner_.size());
+    reverse_partner_.resize(partner_.size());
     std::vector<std::uint32_t> fill(reverse_offsets_.begin(), reverse_offsets_.end() - 1);
     for (std::uint32_t slot = 0; slot < partner_.size(); ++slot)
-        reverse_slots_[fill[partner_[slot]]++] = slot;
+        reverse_partner_[fill[partner_[slot]]++] = owner_[slot];
 }
 
 std::size_t NeighborGrid::find_slot(std::uint32_t i, std::uint32_t j) const {

@@ -45,11 +45,12 @@ public:
     /// ascending in j or, with SlotOrder::gap, in gap() (ties by j).
     std::span<const std::uint32_t> offsets() const { return offsets_; }
     std::span<const std::uint32_t> partner() const { return partner_; }
-    /// With SlotOrder::partner, the slots in which i is the partner, ascending:
-    /// [reverse_offsets()[i], reverse_offsets()[i+1]) into reverse_slots(). Empty with
-    /// SlotOrder::gap (its one user, DemStep, needs none).
+    /// With SlotOrder::partner, the transpose: the owners k < i of the slots in which i is the
+    /// partner, ascending, [reverse_offsets()[i], reverse_offsets()[i+1]) into reverse_partner().
+    /// With the row of i it gives i's full neighbour row. Empty with SlotOrder::gap (its one
+    /// user, DemStep, needs none).
     std::span<const std::uint32_t> reverse_offsets() const { return reverse_offsets_; }
-    std::span<const std::uint32_t> reverse_slots() const { return reverse_slots_; }
+    std::span<const std::uint32_t> reverse_partner() const { return reverse_partner_; }
     /// With SlotOrder::gap: |x_i - x_j| - r_i - r_j at the build, per slot; empty otherwise.
     std::span<const double> gap() const { return gap_; }
     SlotOrder slot_order() const { return order_; }
@@ -89,7 +90,7 @@ private:
     std::vector<std::uint32_t> cell_particles_;  // particle indices ordered by cell
     bool in_cell_order_ = false;                 // cell_particles_ is 0, 1, 2, ... (bin())
     std::vector<std::uint32_t> offsets_, partner_, owner_;
-    std::vector<std::uint32_t> reverse_offsets_, reverse_slots_;
+    std::vector<std::uint32_t> reverse_offsets_, reverse_partner_;
     std::vector<double> gap_;
     SlotOrder order_ = SlotOrder::partner;
     std::vector<Vec3> x_at_build_;

@@ -187,10 +187,6 @@ void SphStep::update_neighbors(ParticleSet& set, FluidState& fluid, bool may_sor
     if (may_sort) permute(set, fluid, grid_.cell_order(set.x));
     grid_.build(set.x, set.radius);
     if (particles_wall_) boundary_list_.build(set.x);
-    const std::size_t slots = grid_.pair_count();
-    slot_momentum_.resize(slots);
-    slot_velocity_.resize(slots);
-    slot_diffusion_.resize(slots);
 }
 
 template <class K>
@@ -199,9 +195,8 @@ void SphStep::pair_rates(const ParticleSet& set, const FluidState& fluid, const 
     const std::size_t n = set.size();
     const auto offsets = grid_.offsets();
     const auto partner = grid_.partner();
-    const auto owner = grid_.owner();
     const auto reverse_offsets = grid_.reverse_offsets();
-    const auto reverse_slots = grid_.reverse_slots();
+    const auto reverse_partner = grid_.reverse_partner();
     const Vec3* x = set.x.data();
     const Vec3* v = set.v.data();
     const double* rho = fluid.density.data();
@@ -213,9 +208,16 @@ void SphStep::pair_rates(const ParticleSet& set, const FluidState& fluid, const 
     drho_.resize(n);
     wall_force_.assign(n, Vec3::Zero());
     wall_moment_.assign(n, Vec3::Zero());
+    pressure_term_.resize(n);
+    volume_.resize(n);
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) pressure_[i] = eos_.pressure(rho[i]);
-    const double* p = pressure_.data();
+    for (std::size_t i = 0; i < n; ++i) {
+        pressure_[i] = eos_.pressure(rho[i]);
+        pressure_term_[i] = pressure_[i] / (rho[i] * rho[i]);
+        volume_[i] = mass[i] / rho[i];
+    }
+    const double* p_term = pressure_term_.data();
+    const double* volume = volume_.data();
 
     const double h = kernel.smoothing_length;
     const double support2 = kernel.support_radius * kernel.support_radius;
@@ -227,20 +229,19 @@ void SphStep::pair_rates(const ParticleSet& set, const FluidState& fluid, const 
     const Vec3 hydrostatic = eos_.reference_density * g_eff / (c0 * c0);  // sph.md, eq. 8
     double max_mu = 0.0;
 
-    // one evaluation per pair slot (sph.md, eqs. 3-8)
+    // the pair terms of i with every neighbour j, from i's side (sph.md, eqs. 3-8). Each pair is
+    // evaluated from both sides; the terms are antisymmetric to the last bit (r, v_ij and
+    // rho_j - rho_i change sign exactly, the sums are commutative), so momentum is conserved as
+    // with a scatter, while the rows stay independent: no per-pair storage, no gather, the same
+    // bits for any thread count
 #pragma omp parallel for schedule(dynamic, 128) reduction(max : max_mu)
     for (std::size_t i = 0; i < n; ++i) {
-        const double pi_term = p[i] / (rho[i] * rho[i]);
-        for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s) {
-            const std::uint32_t j = partner[s];
+        Vec3 a = Vec3::Zero();
+        double d = 0.0;
+        auto add = [&](std::uint32_t j) {
             const Vec3 r = x[i] - x[j];
             const double r2 = r.squaredNorm();
-            if (r2 >= support2 || region[i] != region[j]) {
-                slot_momentum_[s].setZero();
-                slot_velocity_[s] = 0.0;
-                slot_diffusion_[s] = 0.0;
-                continue;
-            }
+            if (r2 >= support2 || region[i] != region[j]) return;
             const double f = kernel.gradient_factor(std::sqrt(r2));  // grad_i W_ij = f r
             const Vec3 vij = v[i] - v[j];
             const double vr = vij.dot(r);
@@ -248,40 +249,25 @@ void SphStep::pair_rates(const ParticleSet& set, const FluidState& fluid, const 
             max_mu = std::max(max_mu, std::abs(mu));
 
             // pressure and Monaghan artificial viscosity, eqs. 4-5
-            double coefficient = pi_term + p[j] / (rho[j] * rho[j]);
+            double coefficient = p_term[i] + p_term[j];
             if (vr < 0.0) coefficient -= alpha * c0 * mu / (0.5 * (rho[i] + rho[j]));
             Vec3 g = (coefficient * f) * r;
 
             // laminar viscosity, eq. 6 (Morris 1997 in the form of Lo & Shao 2002)
             if (nu > 0.0) g -= (4.0 * nu * f * r2 / ((rho[i] + rho[j]) * (r2 + eta2))) * vij;
-            slot_momentum_[s] = g;
+            a -= mass[j] * g;
 
             // continuity, eq. 3, and delta-SPH diffusion with the hydrostatic part removed, eq. 8
-            slot_velocity_[s] = f * vr;
-            slot_diffusion_[s] = diffusion * (rho[j] - rho[i] + hydrostatic.dot(r)) * f;
-        }
-    }
-    max_mu_ = max_mu;
-
-    // gather: owned slots and slots in which i is the partner
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        Vec3 a = Vec3::Zero();
-        double d = 0.0;
-        for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s) {
-            const std::uint32_t j = partner[s];
-            a -= mass[j] * slot_momentum_[s];
-            d += mass[j] * slot_velocity_[s] - mass[j] / rho[j] * slot_diffusion_[s];
-        }
-        for (std::uint32_t k = reverse_offsets[i]; k < reverse_offsets[i + 1]; ++k) {
-            const std::uint32_t s = reverse_slots[k];
-            const std::uint32_t o = owner[s];
-            a += mass[o] * slot_momentum_[s];
-            d += mass[o] * slot_velocity_[s] + mass[o] / rho[o] * slot_diffusion_[s];
-        }
+            const double psi = diffusion * (rho[j] - rho[i] + hydrostatic.dot(r)) * f;
+            d += mass[j] * (f * vr) - volume[j] * psi;
+        };
+        for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s) add(partner[s]);
+        for (std::uint32_t k = reverse_offsets[i]; k < reverse_offsets[i + 1]; ++k)
+            add(reverse_partner[k]);
         acc_[i] = a;
         drho_[i] = d;
     }
+    max_mu_ = max_mu;
 }
 
 template <class K>

@@ -7,15 +7,18 @@
 // (Comput. Fluids 190:346), Morris et al. 1997 (J. Comput. Phys. 136:214), Monaghan & Kos 1999
 // (J. Waterway 125:145) for the step control. Formulas and numbering: docs/models/sph.md.
 //
-// Design note: as in dem::DemStep, rates are computed once per pair slot of the half neighbour
-// list and gathered per particle over the list and its transpose, so a run is bit-for-bit the
-// same for any thread count (all reductions are min/max or fixed-order sums). Each step takes two
-// rate evaluations (predictor state and midpoint); the rates of the end state are computed at the
-// end of the step, so they also give the next step size and the next predictor. The particle set
-// is re-sorted by cell only at step ends (where nothing else refers to old indices); at the
-// midpoint the list is rebuilt in place when the skin requires it. Boundary particles have their
-// own list (BoundaryNeighbors), rebuilt with the fluid's, whose pairs belong to the fluid
-// particle alone, so they need no scatter.
+// Design note: the rates of a particle are summed over its full neighbour row (the half list
+// and its transpose, NeighborGrid), each pair evaluated from both sides. The two sides are
+// antisymmetric to the last bit, so momentum is conserved as with one evaluation per pair, and
+// the per-pair storage and gather of a half-list scatter are gone: at 80 pairs a particle they
+// were 40 bytes a pair written and read twice, far beyond the cache (docs/benchmarks.md, "SPH").
+// A run is bit-for-bit the same for any thread count (all reductions are min/max or fixed-order
+// sums). Each step takes two rate evaluations (predictor state and midpoint); the rates of the
+// end state are computed at the end of the step, so they also give the next step size and the
+// next predictor. The particle set is re-sorted by cell only at step ends (where nothing else
+// refers to old indices); at the midpoint the list is rebuilt in place when the skin requires
+// it. Boundary particles have their own list (BoundaryNeighbors), rebuilt with the fluid's,
+// whose pairs belong to the fluid particle alone.
 #pragma once
 
 #include "cargodyn/core/rigid_motion.hpp"
@@ -63,7 +66,7 @@ struct SphConfig {
     const PenaltyWall::Parameters& penalty() const {
         return std::get<PenaltyWall::Parameters>(wall_parameters);
     }
-    double skin_fraction = 0.2;          ///< Verlet skin / kernel support [-]
+    double skin_fraction = 0.1;          ///< Verlet skin / kernel support [-]
     double max_density_deviation = 0.3;  ///< stop when |rho / rho0 - 1| exceeds this [-]
     double domain_margin = 0.0;          ///< neighbour grid beyond the mesh bounds [m]; 0 = support
 
@@ -153,13 +156,10 @@ private:
     std::vector<double> boundary_p_;    ///< extrapolated boundary pressure [Pa]
     std::vector<double> boundary_rho_;  ///< its density by the Tait equation [kg/m^3]
 
-    // per pair slot of the half list
-    std::vector<Vec3> slot_momentum_;    ///< G: a_i -= m_j G, a_j += m_i G [Pa m^3/kg^2/m^4]
-    std::vector<double> slot_velocity_;  ///< v_ij . grad_i W_ij [1/m^3/s]
-    std::vector<double> slot_diffusion_; ///< psi: drho_i -= V_j psi, drho_j += V_i psi
-
     // per particle
     std::vector<double> pressure_;       ///< [Pa]
+    std::vector<double> pressure_term_;  ///< p / rho^2 [Pa m^6/kg^2]
+    std::vector<double> volume_;         ///< m / rho [m^3]
     std::vector<Vec3> acc_;              ///< [m/s^2]
     std::vector<double> drho_;           ///< [kg/m^3/s]
     std::vector<Vec3> wall_force_;       ///< force of the particle on the walls [N]

@@ -77,18 +77,23 @@ TEST(NeighborGrid, FindsPairsOfParticlesOutsideTheDomain) {
     EXPECT_EQ(grid_pairs(g), expected);
 }
 
-TEST(NeighborGrid, TransposeListsEverySlotOnceUnderItsPartner) {
+// The transpose lists every pair (i, j), i < j, once under j, each row ascending.
+TEST(NeighborGrid, TransposeListsEveryPairOnceUnderItsPartner) {
     const Cloud c = random_cloud(2000, 0.15, 11);
     NeighborGrid g(Vec3::Zero(), Vec3::Constant(0.15), 0.006, 0.002);
     g.build(c.x, c.r);
-    std::vector<int> seen(g.pair_count(), 0);
-    for (std::size_t j = 0; j < c.x.size(); ++j)
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> transposed;
+    for (std::uint32_t j = 0; j < c.x.size(); ++j)
         for (auto k = g.reverse_offsets()[j]; k < g.reverse_offsets()[j + 1]; ++k) {
-            const auto s = g.reverse_slots()[k];
-            EXPECT_EQ(g.partner()[s], j);
-            ++seen[s];
+            const std::uint32_t i = g.reverse_partner()[k];
+            EXPECT_LT(i, j);
+            if (k > g.reverse_offsets()[j]) {
+                EXPECT_LT(g.reverse_partner()[k - 1], i);
+            }
+            transposed.emplace_back(i, j);
         }
-    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int k) { return k == 1; }));
+    std::sort(transposed.begin(), transposed.end());
+    EXPECT_EQ(transposed, grid_pairs(g));
 }
 
 // SlotOrder::gap (the DEM pair loop's order): the same pairs, each row ascending in the surface

@@ -73,6 +73,59 @@ TEST(SphStep, FreeBlobConservesMomentumAndAngularMomentum) {
     EXPECT_EQ(step.wall_wrench().force, Vec3::Zero());  // far from every wall
 }
 
+// The fast pair loop (each particle's full row from the half list and its transpose) against
+// the formulas of sph.md, eqs. 3-9, summed over every pair by brute force: the same rates to
+// round-off (1e-12 of the largest, about 1e4 ulp of headroom for the different summation
+// order), with every term switched on (artificial and laminar viscosity, delta-SPH with its
+// hydrostatic part, gravity) and two regions that must not interact.
+TEST(SphStep, RatesEqualABruteForceSumOverAllPairs) {
+    constexpr double tolerance = 1e-12;
+    Blob b;
+    b.config.kinematic_viscosity = 1e-3;
+    for (std::size_t i = 0; i < b.set.size(); ++i) b.set.material[i] = b.set.x[i].x() > 0.025;
+    FrameLoads loads;
+    loads.gravity_tank = Vec3(0.0, 0.0, -9.81);
+    SphStep step(b.config, b.tank);
+    step.prime(b.set, b.fluid, loads);
+
+    const auto& k = std::get<WendlandC2>(step.kernel());
+    const TaitEquation& eos = step.equation_of_state();
+    const double h = k.smoothing_length, c0 = eos.speed_of_sound, eta2 = 0.01 * h * h;
+    const double alpha = b.config.artificial_viscosity, nu = b.config.kinematic_viscosity;
+    const Vec3 hydrostatic = eos.reference_density * loads.gravity_tank / (c0 * c0);
+    const auto& x = b.set.x;
+    const auto& v = b.set.v;
+    const auto& rho = b.fluid.density;
+    double acc_scale = 0.0, rate_scale = 0.0, acc_error = 0.0, rate_error = 0.0;
+    for (std::size_t i = 0; i < b.set.size(); ++i) {
+        Vec3 a = loads.gravity_tank;
+        double d = 0.0;
+        for (std::size_t j = 0; j < b.set.size(); ++j) {
+            const Vec3 r = x[i] - x[j];
+            if (j == i || r.norm() >= k.support_radius || b.set.material[i] != b.set.material[j])
+                continue;
+            const Vec3 grad = k.gradient(r), vij = v[i] - v[j];
+            const double r2 = r.squaredNorm(), mu = h * vij.dot(r) / (r2 + eta2);
+            const double viscosity =
+                vij.dot(r) < 0.0 ? -alpha * c0 * mu / (0.5 * (rho[i] + rho[j])) : 0.0;
+            const double pi = eos.pressure(rho[i]), pj = eos.pressure(rho[j]);
+            a -= b.set.mass[j] * (pi / (rho[i] * rho[i]) + pj / (rho[j] * rho[j]) + viscosity) * grad;
+            a += b.set.mass[j] * 4.0 * nu * r.dot(grad) / ((rho[i] + rho[j]) * (r2 + eta2)) * vij;
+            const double psi = 2.0 * b.config.density_diffusion * h * c0 *
+                               (rho[j] - rho[i] + hydrostatic.dot(r)) * grad.dot(r) / r2;
+            d += b.set.mass[j] * vij.dot(grad) - b.set.mass[j] / rho[j] * psi;
+        }
+        acc_scale = std::max(acc_scale, a.norm());
+        rate_scale = std::max(rate_scale, std::abs(d));
+        acc_error = std::max(acc_error, (step.acceleration()[i] - a).norm());
+        rate_error = std::max(rate_error, std::abs(step.density_rate()[i] - d));
+    }
+    ASSERT_GT(acc_scale, 1.0);
+    ASSERT_GT(rate_scale, 1.0);
+    EXPECT_LT(acc_error, tolerance * acc_scale);
+    EXPECT_LT(rate_error, tolerance * rate_scale);
+}
+
 TEST(SphStep, EnergyDriftIsSecondOrderWithoutDissipation) {
     constexpr double minimum_ratio = 3.0;
     double drift[2];
