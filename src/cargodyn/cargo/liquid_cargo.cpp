@@ -1,6 +1,7 @@
 #include "cargodyn/cargo/liquid_cargo.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 
 namespace cargodyn::cargo {
@@ -13,6 +14,13 @@ LiquidCargo::LiquidCargo(geometry::TriangleMesh tank, LiquidFill fill, sph::SphC
       surface_height_(std::move(fill.surface_height)),
       sph_(config, tank_),
       gravity_world_(gravity_world) {}
+
+void LiquidCargo::resume(sph::StepMemory memory, double damping_rate) {
+    if (memory.acceleration.empty()) return;  // saved before the first step: prime as usual
+    sph_.resume(set_, fluid_, std::move(memory));
+    primed_ = true;
+    primed_damping_ = damping_rate;
+}
 
 Wrench LiquidCargo::advance(double t_end, const MotionFunction& motion, double damping_rate,
                             Wrench* mean_world) {

@@ -29,6 +29,11 @@ public:
     Wrench advance(double t_end, const MotionFunction& motion, double damping_rate = 0.0,
                    Wrench* mean_world = nullptr);
 
+    /// The SPH step's memory (rates of the last evaluation), for a co-simulation state, and its
+    /// restoration: the next advance() with `damping_rate` continues without a fresh prime().
+    sph::StepMemory step_memory() const { return sph_.memory(); }
+    void resume(sph::StepMemory memory, double damping_rate = 0.0);
+
     double time() const { return time_; }
     void set_time(double t) { time_ = t; }
     /// Length of the last step taken [s].

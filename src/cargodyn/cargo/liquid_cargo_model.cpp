@@ -74,6 +74,7 @@ Wrench LiquidCargoModel::advance(const TankMotionInterval& interval) {
 std::vector<std::uint8_t> LiquidCargoModel::save_state() const {
     std::ostringstream out(std::ios::binary);
     io::write_liquid_checkpoint(out, *cargo_, "co-simulation state");
+    io::write_step_memory(out, cargo_->step_memory());
     const std::string bytes = out.str();
     return {bytes.begin(), bytes.end()};
 }
@@ -84,6 +85,8 @@ void LiquidCargoModel::restore_state(std::span<const std::uint8_t> state) {
     auto fresh = std::make_unique<LiquidCargo>(cargo_->tank(), std::move(checkpoint.state), cargo_->sph().config(),
                                                cargo_->gravity_world());
     fresh->set_time(checkpoint.time);
+    // the rates too: the Verlet step's last evaluation is not at the state itself
+    fresh->resume(io::read_step_memory(in, "co-simulation state", fresh->particles().size()));
     cargo_ = std::move(fresh);
 }
 

@@ -13,7 +13,38 @@ const detail::CheckpointFormat liquid_format{
     {'C', 'D', 'Y', 'N', 'L', 'I', 'Q', 'D'}, liquid_checkpoint_version, "liquid checkpoint",
     "not a cargodyn liquid checkpoint (bad magic; a granular checkpoint for a liquid cargo?)"};
 
+const detail::CheckpointFormat step_memory_format{
+    {'C', 'D', 'Y', 'N', 'S', 'T', 'E', 'P'}, 1, "SPH step memory",
+    "not the SPH step memory of a liquid co-simulation state (bad magic)"};
+
 }  // namespace
+
+void write_step_memory(std::ostream& out, const sph::StepMemory& memory) {
+    detail::CheckpointWriter w(out, step_memory_format);
+    w.array(memory.acceleration);
+    w.array(memory.density_rate);
+    w.pod(memory.wall_wrench.force);
+    w.pod(memory.wall_wrench.torque);
+    w.pod(memory.stable_time_step);
+}
+
+sph::StepMemory read_step_memory(std::istream& in, const std::string& label,
+                                 std::uint64_t particles) {
+    detail::CheckpointReader r(in, label, step_memory_format);
+    sph::StepMemory m;
+    // empty before the first step: nothing evaluated yet
+    m.acceleration = r.array<Vec3>("acceleration");
+    const std::uint64_t n = m.acceleration.empty() ? 0 : particles;
+    if (m.acceleration.size() != n) r.fail("acceleration");
+    m.density_rate = r.array<double>("density_rate", n);
+    m.wall_wrench.force = r.pod<Vec3>("wall force");
+    m.wall_wrench.torque = r.pod<Vec3>("wall torque");
+    m.stable_time_step = r.pod<double>("stable_time_step");
+    if (n > 0 && !(m.stable_time_step > 0.0))
+        throw IoError(fmt::format("{}: step memory's time step {} not positive", label,
+                                  m.stable_time_step));
+    return m;
+}
 
 void write_liquid_checkpoint(std::ostream& out, const cargo::LiquidCargo& cargo,
                              const std::string& fingerprint) {

@@ -72,10 +72,10 @@ std::string liquid_text(const Scenario& scenario) {
     if (const double n = estimated_particle_count(scenario); n > 0.0)
         s += fmt::format(", about {:.0f} particles", n);
     s += fmt::format("\n          {} h/dx {}, c0 {} m/s, gamma {}, alpha {}, delta {}, nu {} m^2/s, "
-                     "courant {}",
+                     "courant {}, {} integrator",
                      l.kernel,
                      l.smoothing_ratio, l.speed_of_sound, l.gamma, l.artificial_viscosity,
-                     l.density_diffusion, l.kinematic_viscosity, l.courant);
+                     l.density_diffusion, l.kinematic_viscosity, l.courant, l.integrator);
     s += "\n          wall " + l.wall;
     s += parameter_list([&](const auto& add) {
         sph::for_each_wall_parameter(l.wall, l.wall_parameters, add);

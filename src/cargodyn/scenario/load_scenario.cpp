@@ -7,6 +7,7 @@
 
 #include "cargodyn/core/error.hpp"
 #include "cargodyn/scenario/table_reader.hpp"
+#include "cargodyn/sph/sph_step.hpp"
 
 #include <fmt/format.h>
 
@@ -227,7 +228,7 @@ LiquidConfig read_liquid(TableReader r, double smallest_dimension) {
     check_kind_keys(r, "wall", l.wall, walls,
                     {"wall", "spacing", "density", "speed_of_sound", "gamma", "kernel",
                      "smoothing_ratio", "artificial_viscosity", "density_diffusion",
-                     "kinematic_viscosity", "courant"});
+                     "kinematic_viscosity", "courant", "integrator"});
 
     // the particles: spacing, reference density, equation of state
     l.spacing = r.number("spacing", Range::positive("m"));
@@ -252,6 +253,9 @@ LiquidConfig read_liquid(TableReader r, double smallest_dimension) {
     l.kinematic_viscosity =
         r.number("kinematic_viscosity", l.kinematic_viscosity, Range::non_negative("m^2/s"));
     l.courant = r.number("courant", l.courant, {0.0, 0.5, true, false, ""});
+    const auto integrators = sph::integrator_keywords();
+    l.integrator = r.keyword("integrator", l.integrator,
+                             std::vector<std::string>(integrators.begin(), integrators.end()));
 
     // the wall method's own parameters
     sph::with_wall_method(l.wall, [&]<class Method>() {

@@ -80,6 +80,7 @@ struct LiquidConfig {
     double density_diffusion = 0.02;     ///< delta-SPH delta, 0 = off [-]
     double kinematic_viscosity = 0.0;    ///< laminar nu, 0 = off [m^2/s]
     double courant = 0.3;                ///< step-size factor C [-]
+    std::string integrator = "verlet";   ///< a keyword of sph::integrator_keywords()
     std::string wall = "boundary_particles";  ///< a keyword of sph::wall_method_keywords()
     /// The wall method's own parameters, as its leaf declares them (the others are left unread).
     sph::WallMethods::ParameterSet wall_parameters;

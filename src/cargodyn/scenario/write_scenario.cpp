@@ -154,6 +154,7 @@ void write_liquid(TomlText& t, const LiquidConfig& l) {
     t.key("density_diffusion", l.density_diffusion);
     t.key("kinematic_viscosity", l.kinematic_viscosity);
     t.key("courant", l.courant);
+    t.key("integrator", l.integrator);
     // the wall method and its own parameters, as its leaf declares them
     t.key("wall", l.wall);
     sph::for_each_wall_parameter(l.wall, l.wall_parameters,

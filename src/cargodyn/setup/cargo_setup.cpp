@@ -91,6 +91,7 @@ sph::SphConfig make_sph_config(const scenario::LiquidConfig& l) {
     c.kinematic_viscosity = l.kinematic_viscosity;
     c.density_diffusion = l.density_diffusion;
     c.courant = l.courant;
+    c.integrator = l.integrator;
     c.wall = l.wall;
     c.wall_parameters = l.wall_parameters;
     return c;
@@ -187,10 +188,11 @@ std::string fingerprint(const Scenario& s) {
         const auto& l = s.cargo.liquid;
         return fmt::format(
             "{}; cargo liquid fill={} mass={}; sph dx={} rho={} c0={} gamma={} kernel={} h/dx={} "
-            "alpha={} delta={} nu={} C={} wall={}; {}",
+            "alpha={} delta={} nu={} C={} integrator={} wall={}; {}",
             tank, s.cargo.fill_fraction.value_or(-1), s.cargo.mass.value_or(-1), l.spacing, l.density,
             l.speed_of_sound, l.gamma, l.kernel, l.smoothing_ratio, l.artificial_viscosity,
-            l.density_diffusion, l.kinematic_viscosity, l.courant, wall_text(l), settling);
+            l.density_diffusion, l.kinematic_viscosity, l.courant, l.integrator, wall_text(l),
+            settling);
     }
     const auto& g = s.cargo.granular;
     // the skin sets when the neighbour lists are rebuilt, and with them the particles' order

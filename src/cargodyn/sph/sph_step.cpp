@@ -29,6 +29,15 @@ const char* stage_name(Stage stage) {
     return "?";
 }
 
+namespace {
+constexpr std::string_view verlet_keyword = "verlet";
+constexpr std::string_view predictor_corrector_keyword = "predictor_corrector";
+}  // namespace
+
+std::vector<std::string_view> integrator_keywords() {
+    return {verlet_keyword, predictor_corrector_keyword};
+}
+
 void SphConfig::validate() const {
     auto require = [](bool ok, const char* key, double value, const char* expected) {
         if (!ok)
@@ -52,12 +61,24 @@ void SphConfig::validate() const {
             penalty().wall_damping_ratio, ">= 0");
     require(skin_fraction > 0.0 && skin_fraction <= 1.0, "skin_fraction", skin_fraction,
             "in (0, 1]");
+    const auto integrators = integrator_keywords();
+    if (std::find(integrators.begin(), integrators.end(), integrator) == integrators.end())
+        throw SimulationError(fmt::format("SPH: unknown integrator '{}', expected one of: {}",
+                                          integrator, fmt::join(integrators, ", ")));
     if (!with_wall_method(wall, []<class>() {}))
         throw SimulationError(fmt::format("SPH: unknown wall method '{}', expected one of: {}",
                                           wall, fmt::join(wall_method_keywords(), ", ")));
 }
 
 namespace {
+
+/// new[i] = old[order[i]] for a per-particle array.
+template <class T>
+void reorder(std::vector<T>& v, std::span<const std::uint32_t> order) {
+    std::vector<T> out(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) out[i] = v[order[i]];
+    v.swap(out);
+}
 
 particles::NeighborGrid make_grid(const SphConfig& c, const geometry::TriangleMesh& mesh,
                                   double support) {
@@ -92,6 +113,7 @@ SphStep::SphStep(const SphConfig& config, const geometry::TriangleMesh& mesh)
                               config.penalty().wall_stiffness_factor,
                               config.penalty().wall_damping_ratio)),
       particles_wall_(config.wall == BoundaryParticles::keyword),
+      verlet_(config.integrator == verlet_keyword),
       // with boundary particles the penalty is a backstop at a quarter spacing that stops a fast
       // particle from crossing the wall
       walls_(mesh, particles_wall_ ? 0.25 * config.spacing : wall_.radius),
@@ -113,8 +135,79 @@ void SphStep::prime(ParticleSet& set, FluidState& fluid, const FrameLoads& loads
     evaluate(set, fluid, loads, damping_rate, true);
 }
 
+void SphStep::resume(ParticleSet& set, const FluidState& fluid, StepMemory memory) {
+    if (memory.acceleration.size() != set.size() || memory.density_rate.size() != set.size() ||
+        fluid.size() != set.size())
+        throw SimulationError(fmt::format(
+            "SPH: resuming {} particles ({} densities) from the rates of {} and {}", set.size(),
+            fluid.size(), memory.acceleration.size(), memory.density_rate.size()));
+    std::fill(set.radius.begin(), set.radius.end(), 0.5 * support_radius(kernel_));
+    acc_ = std::move(memory.acceleration);
+    drho_ = std::move(memory.density_rate);
+    wrench_ = memory.wall_wrench;
+    stable_dt_ = memory.stable_time_step;
+}
+
 void SphStep::step(ParticleSet& set, FluidState& fluid, const FrameLoads& mid,
                    const FrameLoads& end, double dt, double damping_rate) {
+    if (verlet_)
+        step_verlet(set, fluid, end, dt, damping_rate);
+    else
+        step_predictor_corrector(set, fluid, mid, end, dt, damping_rate);
+    StageTimer<Stage> t(stage_seconds_, Stage::check);
+    check(set, fluid, Stage::integrate);
+}
+
+void SphStep::step_verlet(ParticleSet& set, FluidState& fluid, const FrameLoads& end, double dt,
+                          double damping_rate) {
+    const std::size_t n = set.size();
+    const double half = 0.5 * dt;
+    // re-sort at the step start, where the start rates are the only other per-particle data;
+    // a rebuild the drift of this step makes necessary happens in place in the evaluation
+    {
+        StageTimer<Stage> t(stage_seconds_, Stage::update_neighbors);
+        if (grid_.needs_rebuild(set.x)) {
+            const auto order = grid_.cell_order(set.x);
+            permute(set, fluid, order);
+            reorder(acc_, order);
+            reorder(drho_, order);
+            grid_.build(set.x, set.radius);
+            if (particles_wall_) boundary_list_.build(set.x);
+        }
+    }
+
+    // kick and drift with the start rates; the end rates are evaluated at the end position with
+    // the velocity and density predicted by the start rates (sph.md, eq. V1)
+    v0_.resize(n), rho0_.resize(n);
+    {
+        StageTimer<Stage> t(stage_seconds_, Stage::integrate);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            v0_[i] = set.v[i] + half * acc_[i];
+            rho0_[i] = fluid.density[i] + half * drho_[i];
+            set.x[i] += dt * v0_[i];
+            set.v[i] = v0_[i] + half * acc_[i];
+            fluid.density[i] = rho0_[i] + half * drho_[i];
+        }
+    }
+    const Wrench start = wrench_;
+    evaluate(set, fluid, end, damping_rate, false);
+    // the fluid took the impulse dt (W^n + W^{n+1}) / 2 from the walls
+    step_wrench_.force = 0.5 * (start.force + wrench_.force);
+    step_wrench_.torque = 0.5 * (start.torque + wrench_.torque);
+
+    // the closing kick with the end rates (sph.md, eq. V2)
+    StageTimer<Stage> t(stage_seconds_, Stage::integrate);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        set.v[i] = v0_[i] + half * acc_[i];
+        fluid.density[i] = rho0_[i] + half * drho_[i];
+    }
+}
+
+void SphStep::step_predictor_corrector(ParticleSet& set, FluidState& fluid,
+                                       const FrameLoads& mid, const FrameLoads& end, double dt,
+                                       double damping_rate) {
     const std::size_t n = set.size();
     x0_.resize(n), v0_.resize(n), rho0_.resize(n);
     const double half = 0.5 * dt;
@@ -149,8 +242,6 @@ void SphStep::step(ParticleSet& set, FluidState& fluid, const FrameLoads& mid,
 
     // rates of the end state: the next predictor and the next step size
     evaluate(set, fluid, end, damping_rate, true);
-    StageTimer<Stage> t(stage_seconds_, Stage::check);
-    check(set, fluid, Stage::integrate);
 }
 
 void SphStep::evaluate(ParticleSet& set, FluidState& fluid, const FrameLoads& loads,

@@ -1,11 +1,13 @@
 // One weakly compressible SPH time step of a liquid in the tank frame: continuity density, Tait
 // pressure, momentum with Monaghan artificial viscosity and optional laminar viscosity, delta-SPH
 // density diffusion, penalty walls on the tank mesh, gravity and the inertial forces of the moving
-// frame, advanced by Monaghan's predictor-corrector leapfrog with step-size control.
+// frame, advanced with step-size control by a kick-drift-kick Verlet step (one rate evaluation) or
+// Monaghan's predictor-corrector leapfrog (two).
 // References: Monaghan 1994 (J. Comput. Phys. 110:399), Monaghan 1992 (ARA&A 30:543), Molteni &
 // Colagrossi 2009 (CPC 180:861) with the hydrostatic correction of Fourtakas et al. 2019
 // (Comput. Fluids 190:346), Morris et al. 1997 (J. Comput. Phys. 136:214), Monaghan & Kos 1999
-// (J. Waterway 125:145) for the step control. Formulas and numbering: docs/models/sph.md.
+// (J. Waterway 125:145) for the step control, Verlet 1967 and Swope et al. 1982 (J. Chem. Phys.
+// 76:637) for the velocity Verlet step. Formulas and numbering: docs/models/sph.md.
 //
 // Design note: the rates of a particle are summed over its full neighbour row (the half list
 // and its transpose, NeighborGrid), each pair evaluated from both sides. The two sides are
@@ -35,6 +37,7 @@
 #include "cargodyn/sph/tait_equation.hpp"
 
 #include <array>
+#include <string_view>
 #include <span>
 #include <string>
 #include <vector>
@@ -57,6 +60,10 @@ struct SphConfig {
     double kinematic_viscosity = 0.0;    ///< laminar nu (Morris 1997), 0 = off [m^2/s]
     double density_diffusion = 0.02;     ///< delta-SPH coefficient delta, 0 = off [-] (likewise)
     double courant = 0.3;                ///< C in dt = C min(dt_f, dt_cv, dt_nu) [-]; Monaghan 1994
+    /// Time integrator, a keyword of integrator_keywords(): "verlet" (kick-drift-kick, one rate
+    /// evaluation per step, the default) or "predictor_corrector" (Monaghan's, two; sph.md,
+    /// "Time stepping").
+    std::string integrator = "verlet";
     /// Wall method, a keyword of wall_method_keywords(): "boundary_particles" (Adami et al.
     /// 2012, the default chosen by validation, sph.md, "Walls") or "penalty" (particle-mesh
     /// penalty force, as for DEM).
@@ -78,6 +85,21 @@ struct SphConfig {
     void validate() const;
 };
 
+/// The time integrators (SphConfig::integrator).
+std::vector<std::string_view> integrator_keywords();
+
+/// What a step carries over from the last one besides the particle state: the rates of the last
+/// evaluation, its wall wrench and the step size it allows. A checkpoint that holds it continues
+/// bit for bit with either integrator; without it, prime() recomputes the rates at the state
+/// (exact for the predictor-corrector, whose last evaluation is at the state; the Verlet step's
+/// is at the predicted state).
+struct StepMemory {
+    std::vector<Vec3> acceleration;   ///< [m/s^2, tank frame]
+    std::vector<double> density_rate; ///< [kg/m^3/s]
+    Wrench wall_wrench;               ///< [N, N m, tank frame]
+    double stable_time_step = 0.0;    ///< [s]
+};
+
 class SphStep {
 public:
     /// `mesh` is the tank in the tank frame (its origin is the wrench reference point).
@@ -92,6 +114,11 @@ public:
     /// (settling only). May re-sort the particles by cell at the end of the step.
     void step(particles::ParticleSet& set, FluidState& fluid, const FrameLoads& mid,
               const FrameLoads& end, double dt, double damping_rate = 0.0);
+
+    /// The rates of the last evaluation and what goes with them, and their restoration in place of
+    /// prime() (the set and fluid must be the state they were saved with).
+    StepMemory memory() const { return {acc_, drho_, wrench_, stable_dt_}; }
+    void resume(particles::ParticleSet& set, const FluidState& fluid, StepMemory memory);
 
     /// Step size allowed by the state of the last evaluation: C min(dt_f, dt_cv, dt_nu) and a
     /// twentieth of the penalty wall contact period (a tenth for the backstop behind boundary
@@ -127,6 +154,11 @@ public:
     }
 
 private:
+    void step_predictor_corrector(particles::ParticleSet& set, FluidState& fluid,
+                                  const FrameLoads& mid, const FrameLoads& end, double dt,
+                                  double damping_rate);
+    void step_verlet(particles::ParticleSet& set, FluidState& fluid, const FrameLoads& end,
+                     double dt, double damping_rate);
     void evaluate(particles::ParticleSet& set, FluidState& fluid, const FrameLoads& loads,
                   double damping_rate, bool may_sort);
     void update_neighbors(particles::ParticleSet& set, FluidState& fluid, bool may_sort);
@@ -149,6 +181,7 @@ private:
     TaitEquation eos_;
     PenaltyWall wall_;
     bool particles_wall_;
+    bool verlet_;
     geometry::MeshContactGrid walls_;
     BoundaryParticles boundary_;
     particles::NeighborGrid grid_;
@@ -164,8 +197,8 @@ private:
     std::vector<double> drho_;           ///< [kg/m^3/s]
     std::vector<Vec3> wall_force_;       ///< force of the particle on the walls [N]
     std::vector<Vec3> wall_moment_;      ///< its moment about the tank-frame origin [N m]
-    std::vector<Vec3> x0_, v0_;          ///< state at the start of a step
-    std::vector<double> rho0_;
+    std::vector<Vec3> x0_, v0_;          ///< predictor-corrector: the start state; Verlet: v0_
+    std::vector<double> rho0_;           ///< and rho0_ hold the half-step velocity and density
 
     Wrench wrench_, step_wrench_;
     double stable_dt_ = 0.0;

@@ -76,6 +76,7 @@ TEST(LiquidTable, MinimalTableLoadsWithTheDocumentedDefaults) {
     EXPECT_EQ(l.wall, "boundary_particles");
     EXPECT_EQ(l.smoothing_ratio, 1.5);
     EXPECT_EQ(l.courant, 0.3);
+    EXPECT_EQ(l.integrator, "verlet");
 }
 
 TEST(LiquidTable, EveryKeyIsRead) {
@@ -89,6 +90,7 @@ artificial_viscosity = 0.05
 density_diffusion = 0.2
 kinematic_viscosity = 1e-6
 courant = 0.25
+integrator = "predictor_corrector"
 wall = "penalty"
 wall_stiffness_factor = 2.0
 wall_damping_ratio = 0.3
@@ -102,6 +104,7 @@ wall_damping_ratio = 0.3
     EXPECT_EQ(l.density_diffusion, 0.2);
     EXPECT_EQ(l.kinematic_viscosity, 1e-6);
     EXPECT_EQ(l.courant, 0.25);
+    EXPECT_EQ(l.integrator, "predictor_corrector");
     EXPECT_EQ(l.wall, "penalty");
     const auto& penalty = std::get<sph::PenaltyWall::Parameters>(l.wall_parameters);
     EXPECT_EQ(penalty.wall_stiffness_factor, 2.0);
@@ -113,6 +116,9 @@ TEST(LiquidTable, MistakesNameFileLineKeyAndExpectation) {
     auto e = load_error(edited("speed_of_sound = 10.0\n", "speed_of_sound = 10.0\nkernel = \"gauss\"\n"));
     EXPECT_TRUE(mentions(e, ":17: key 'cargo.liquid.kernel'"));
     EXPECT_TRUE(mentions(e, "\"wendland_c2\", \"cubic_spline\""));
+    e = load_error(edited("speed_of_sound = 10.0\n", "speed_of_sound = 10.0\nintegrator = \"euler\"\n"));
+    EXPECT_TRUE(mentions(e, "'cargo.liquid.integrator'"));
+    EXPECT_TRUE(mentions(e, "\"verlet\", \"predictor_corrector\""));
     // a penalty key with boundary particles
     e = load_error(edited("speed_of_sound = 10.0\n", "speed_of_sound = 10.0\nwall_damping_ratio = 0.1\n"));
     EXPECT_TRUE(mentions(e, "'cargo.liquid.wall_damping_ratio'"));

@@ -61,18 +61,6 @@ void run(Blob& b, SphStep& step, int steps, double dt) {
     for (int k = 0; k < steps; ++k) step.step(b.set, b.fluid, none, none, dt);
 }
 
-TEST(SphStep, FreeBlobConservesMomentumAndAngularMomentum) {
-    constexpr double tolerance = 1e-12;
-    Blob b;
-    const double scale = particles::total_mass(b.set) * 0.2;  // [kg m/s]
-    const Vec3 p0 = momentum(b.set), l0 = angular_momentum(b.set);
-    SphStep step(b.config, b.tank);
-    run(b, step, 200, 2e-4);
-    EXPECT_LT((momentum(b.set) - p0).norm(), tolerance * scale);
-    EXPECT_LT((angular_momentum(b.set) - l0).norm(), tolerance * scale * 0.1);
-    EXPECT_EQ(step.wall_wrench().force, Vec3::Zero());  // far from every wall
-}
-
 // The fast pair loop (each particle's full row from the half list and its transpose) against
 // the formulas of sph.md, eqs. 3-9, summed over every pair by brute force: the same rates to
 // round-off (1e-12 of the largest, about 1e4 ulp of headroom for the different summation
@@ -126,11 +114,27 @@ TEST(SphStep, RatesEqualABruteForceSumOverAllPairs) {
     EXPECT_LT(rate_error, tolerance * rate_scale);
 }
 
-TEST(SphStep, EnergyDriftIsSecondOrderWithoutDissipation) {
+class SphIntegrator : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SphIntegrator, FreeBlobConservesMomentumAndAngularMomentum) {
+    constexpr double tolerance = 1e-12;
+    Blob b;
+    b.config.integrator = GetParam();
+    const double scale = particles::total_mass(b.set) * 0.2;  // [kg m/s]
+    const Vec3 p0 = momentum(b.set), l0 = angular_momentum(b.set);
+    SphStep step(b.config, b.tank);
+    run(b, step, 200, 2e-4);
+    EXPECT_LT((momentum(b.set) - p0).norm(), tolerance * scale);
+    EXPECT_LT((angular_momentum(b.set) - l0).norm(), tolerance * scale * 0.1);
+    EXPECT_EQ(step.wall_wrench().force, Vec3::Zero());  // far from every wall
+}
+
+TEST_P(SphIntegrator, EnergyDriftIsSecondOrderWithoutDissipation) {
     constexpr double minimum_ratio = 3.0;
     double drift[2];
     for (int refine = 0; refine < 2; ++refine) {
         Blob b(0.0, 0.0);
+        b.config.integrator = GetParam();
         SphStep step(b.config, b.tank);
         const double e0 = fluid_energy(b.set, b.fluid, step.equation_of_state());
         const double dt = 4e-4 / (1 << refine);
@@ -140,6 +144,9 @@ TEST(SphStep, EnergyDriftIsSecondOrderWithoutDissipation) {
     EXPECT_GT(drift[0], 0.0);
     EXPECT_GT(drift[0] / drift[1], minimum_ratio) << drift[0] << " " << drift[1];
 }
+
+INSTANTIATE_TEST_SUITE_P(Sph, SphIntegrator, ::testing::Values("verlet", "predictor_corrector"),
+                         [](const auto& info) { return std::string(info.param); });
 
 TEST(BoundaryParticles, ThreeLayersBehindEveryWallOfABox) {
     const double dx = 0.01;
