@@ -34,7 +34,10 @@ young_modulus = 5e6
 [motion]
 kind = "rest"
 )";
-    const std::string file = testing::TempDir() + "/cargodyn_key.toml";
+    // a file per test: ctest runs the tests of this program side by side
+    const std::string file = testing::TempDir() + "/cargodyn_key_" +
+                             testing::UnitTest::GetInstance()->current_test_info()->name() +
+                             ".toml";
     std::ofstream(file) << text;
     return scenario::load_scenario(file);
 }
