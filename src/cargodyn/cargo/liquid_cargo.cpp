@@ -1,8 +1,8 @@
 #include "cargodyn/cargo/liquid_cargo.hpp"
 
 #include <algorithm>
-#include <utility>
 #include <cmath>
+#include <utility>
 
 namespace cargodyn::cargo {
 

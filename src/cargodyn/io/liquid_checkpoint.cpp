@@ -26,6 +26,7 @@ void write_step_memory(std::ostream& out, const sph::StepMemory& memory) {
     w.pod(memory.wall_wrench.force);
     w.pod(memory.wall_wrench.torque);
     w.pod(memory.stable_time_step);
+    w.array(memory.built_positions);
 }
 
 sph::StepMemory read_step_memory(std::istream& in, const std::string& label,
@@ -43,6 +44,7 @@ sph::StepMemory read_step_memory(std::istream& in, const std::string& label,
     if (n > 0 && !(m.stable_time_step > 0.0))
         throw IoError(fmt::format("{}: step memory's time step {} not positive", label,
                                   m.stable_time_step));
+    m.built_positions = r.array<Vec3>("built_positions", n);
     return m;
 }
 

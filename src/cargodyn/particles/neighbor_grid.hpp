@@ -29,6 +29,9 @@ public:
     bool moved_too_far(std::size_t i, const Vec3& x) const {
         return (x - x_at_build_[i]).squaredNorm() > rebuild_drift2();
     }
+    /// The positions the list was last built at (empty before the first build): building at them
+    /// again gives the same list and the same rebuild decisions (a restored SPH state, sph::StepMemory).
+    std::span<const Vec3> built_positions() const { return x_at_build_; }
     /// The squared drift since the build beyond which the list must be rebuilt: (skin / 2)^2.
     double rebuild_drift2() const { return 0.25 * skin_ * skin_; }
     /// Particle order by cell (for sort_by_cell before build): order[k] = old index.

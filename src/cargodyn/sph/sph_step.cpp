@@ -135,13 +135,23 @@ void SphStep::prime(ParticleSet& set, FluidState& fluid, const FrameLoads& loads
     evaluate(set, fluid, loads, damping_rate, true);
 }
 
+StepMemory SphStep::memory() const {
+    const auto built = grid_.built_positions();
+    return {acc_, drho_, wrench_, stable_dt_, {built.begin(), built.end()}};
+}
+
 void SphStep::resume(ParticleSet& set, const FluidState& fluid, StepMemory memory) {
-    if (memory.acceleration.size() != set.size() || memory.density_rate.size() != set.size() ||
-        fluid.size() != set.size())
+    const std::size_t n = set.size();
+    if (memory.acceleration.size() != n || memory.density_rate.size() != n ||
+        memory.built_positions.size() != n || fluid.size() != n)
         throw SimulationError(fmt::format(
-            "SPH: resuming {} particles ({} densities) from the rates of {} and {}", set.size(),
-            fluid.size(), memory.acceleration.size(), memory.density_rate.size()));
+            "SPH: resuming {} particles ({} densities) from the rates of {} and {} and {} list "
+            "positions", n, fluid.size(), memory.acceleration.size(), memory.density_rate.size(),
+            memory.built_positions.size()));
     std::fill(set.radius.begin(), set.radius.end(), 0.5 * support_radius(kernel_));
+    // the lists as they were: built at the same positions in the same order
+    grid_.build(memory.built_positions, set.radius);
+    if (particles_wall_) boundary_list_.build(memory.built_positions);
     acc_ = std::move(memory.acceleration);
     drho_ = std::move(memory.density_rate);
     wrench_ = memory.wall_wrench;

@@ -89,15 +89,17 @@ struct SphConfig {
 std::vector<std::string_view> integrator_keywords();
 
 /// What a step carries over from the last one besides the particle state: the rates of the last
-/// evaluation, its wall wrench and the step size it allows. A checkpoint that holds it continues
-/// bit for bit with either integrator; without it, prime() recomputes the rates at the state
-/// (exact for the predictor-corrector, whose last evaluation is at the state; the Verlet step's
-/// is at the predicted state).
+/// evaluation, its wall wrench, the step size it allows and the positions the neighbour lists
+/// were built at (which decide when they are rebuilt and the particles re-sorted, and with that
+/// the order of every sum). A state restored with it continues bit for bit with either
+/// integrator; without it, prime() recomputes the rates at the state (the Verlet step's last
+/// evaluation is at the predicted state, not the state itself) and re-sorts the particles.
 struct StepMemory {
     std::vector<Vec3> acceleration;   ///< [m/s^2, tank frame]
     std::vector<double> density_rate; ///< [kg/m^3/s]
     Wrench wall_wrench;               ///< [N, N m, tank frame]
     double stable_time_step = 0.0;    ///< [s]
+    std::vector<Vec3> built_positions;  ///< the fluid's positions at the last list build [m]
 };
 
 class SphStep {
@@ -117,7 +119,7 @@ public:
 
     /// The rates of the last evaluation and what goes with them, and their restoration in place of
     /// prime() (the set and fluid must be the state they were saved with).
-    StepMemory memory() const { return {acc_, drho_, wrench_, stable_dt_}; }
+    StepMemory memory() const;
     void resume(particles::ParticleSet& set, const FluidState& fluid, StepMemory memory);
 
     /// Step size allowed by the state of the last evaluation: C min(dt_f, dt_cv, dt_nu) and a

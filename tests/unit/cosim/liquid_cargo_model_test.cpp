@@ -5,9 +5,10 @@
 // References: statics (a liquid at rest in a tank at rest puts its weight on the tank), the
 // rotation of a wrench between frames, and the state itself. Tolerances: 2 % for the weight
 // (averaged over 20 intervals, 2.5 acoustic periods 4 H / c0 of the freshly filled liquid), 1e-9
-// relative for the rotation (round-off) and for the restart
-// (the neighbour lists are rebuilt in another order, so sums differ by round-off); none for the
-// clone (the same state and the same lists give the same sums).
+// relative for the rotation (round-off); none for the restart (the saved state carries the
+// step's rates and the positions its neighbour lists were built at, so the restored run rebuilds
+// and re-sorts when the uninterrupted one does) and none for the clone (the same state and the
+// same lists give the same sums).
 #include "cargodyn/cargo/liquid_cargo_model.hpp"
 
 #include "cargodyn/core/error.hpp"
@@ -30,6 +31,17 @@ std::unique_ptr<cargo::LiquidCargo> small_liquid() {
     const auto tank = geometry::make_box_tank(0.06, 0.04, 0.08, 1, 0.0);
     cargo::LiquidFillSpec spec;
     spec.depth = 0.04;
+    return std::make_unique<cargo::LiquidCargo>(tank, cargo::fill_liquid(tank, c, spec), c);
+}
+
+/// A longer tank for the restart: 400 particles that slosh far enough to change cells.
+std::unique_ptr<cargo::LiquidCargo> sloshing_liquid() {
+    sph::SphConfig c;
+    c.spacing = 0.01;
+    c.speed_of_sound = 10.0;
+    const auto tank = geometry::make_box_tank(0.2, 0.04, 0.1, 1, 0.0);
+    cargo::LiquidFillSpec spec;
+    spec.depth = 0.05;
     return std::make_unique<cargo::LiquidCargo>(tank, cargo::fill_liquid(tank, c, spec), c);
 }
 
@@ -80,17 +92,31 @@ TEST(LiquidCargoModel, RefusesAnIntervalThatDoesNotStartAtItsTime) {
     EXPECT_THROW(model.advance(at_rest(0.5, 0.6)), SimulationError);
 }
 
+/// An interval of the tank pushed sideways at 3 m/s^2: the liquid sloshes and its lists rebuild.
+cargo::TankMotionInterval pushed(double t0, double t1) {
+    cargo::TankMotionInterval i = at_rest(t0, t1);
+    i.begin.acceleration = i.end.acceleration = Vec3(8.0, 0.0, 0.0);
+    return i;
+}
+
 TEST(LiquidCargoModel, ContinuesFromASavedStateAsWithoutTheSave) {
-    constexpr double tolerance = 1e-9;
-    cargo::LiquidCargoModel model(small_liquid());
-    model.advance(at_rest(0.0, 0.005));
+    cargo::LiquidCargoModel model(sloshing_liquid());
+    for (int k = 0; k < 5; ++k) model.advance(pushed(k * 1e-3, (k + 1) * 1e-3));
     const auto saved = model.save_state();
-    const Wrench straight = model.advance(at_rest(0.005, 0.006));
+    std::vector<Wrench> straight;
+    for (int k = 5; k < 150; ++k) straight.push_back(model.advance(pushed(k * 1e-3, (k + 1) * 1e-3)));
     model.restore_state(saved);
     EXPECT_EQ(model.time(), 0.005);
-    const Wrench again = model.advance(at_rest(0.005, 0.006));
-    EXPECT_NEAR(again.force.z(), straight.force.z(), tolerance * std::abs(straight.force.z()));
-    EXPECT_LT((again.force - straight.force).norm(), tolerance * straight.force.norm());
+    for (int k = 5; k < 150; ++k) {
+        const Wrench again = model.advance(pushed(k * 1e-3, (k + 1) * 1e-3));
+        const Wrench& w = straight[k - 5];
+        for (int a = 0; a < 3; ++a) {
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(again.force[a]), std::bit_cast<std::uint64_t>(w.force[a]))
+                << "interval " << k << ", force axis " << a;
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(again.torque[a]), std::bit_cast<std::uint64_t>(w.torque[a]))
+                << "interval " << k << ", torque axis " << a;
+        }
+    }
 }
 
 TEST(LiquidCargoModel, StartsFromItsStateAloneSoItsCloneGivesTheSameBits) {
