@@ -24,26 +24,21 @@
 namespace cargodyn::cosim {
 namespace {
 
-std::unique_ptr<cargo::LiquidCargo> small_liquid() {
+/// Water (dx = 1 cm, c0 = 10 m/s) at rest in a box tank `l` x `w` x `h` filled to `depth` [m].
+std::unique_ptr<cargo::LiquidCargo> liquid_in(double l, double w, double h, double depth) {
     sph::SphConfig c;
     c.spacing = 0.01;
     c.speed_of_sound = 10.0;
-    const auto tank = geometry::make_box_tank(0.06, 0.04, 0.08, 1, 0.0);
+    const auto tank = geometry::make_box_tank(l, w, h, 1, 0.0);
     cargo::LiquidFillSpec spec;
-    spec.depth = 0.04;
+    spec.depth = depth;
     return std::make_unique<cargo::LiquidCargo>(tank, cargo::fill_liquid(tank, c, spec), c);
 }
 
+std::unique_ptr<cargo::LiquidCargo> small_liquid() { return liquid_in(0.06, 0.04, 0.08, 0.04); }
+
 /// A longer tank for the restart: 400 particles that slosh far enough to change cells.
-std::unique_ptr<cargo::LiquidCargo> sloshing_liquid() {
-    sph::SphConfig c;
-    c.spacing = 0.01;
-    c.speed_of_sound = 10.0;
-    const auto tank = geometry::make_box_tank(0.2, 0.04, 0.1, 1, 0.0);
-    cargo::LiquidFillSpec spec;
-    spec.depth = 0.05;
-    return std::make_unique<cargo::LiquidCargo>(tank, cargo::fill_liquid(tank, c, spec), c);
-}
+std::unique_ptr<cargo::LiquidCargo> sloshing_liquid() { return liquid_in(0.2, 0.04, 0.1, 0.05); }
 
 /// A tank at rest, turned by `yaw` [rad] about the world z axis.
 cargo::TankMotionInterval at_rest(double t0, double t1, double yaw = 0.0) {
