@@ -7,7 +7,8 @@
 // = 10 x sqrt(2 g H)), run side by side with ../shared/peer-bench/pysph.sh (docs/benchmarks_sph.md).
 // Prints microseconds per particle-step (loop wall time / (fluid particles x steps); also over
 // fluid and boundary particles), steps, and
-// stage shares. Each step is two rate evaluations (predictor-corrector).
+// stage shares. Each step is one rate evaluation (the default Verlet step; two with the
+// predictor-corrector).
 #include "cargodyn/cargo/liquid_cargo.hpp"
 #include "cargodyn/geometry/tank_builders.hpp"
 

@@ -15,11 +15,12 @@
 // the per-pair storage and gather of a half-list scatter are gone: at 80 pairs a particle they
 // were 40 bytes a pair written and read twice, far beyond the cache (docs/benchmarks.md, "SPH").
 // A run is bit-for-bit the same for any thread count (all reductions are min/max or fixed-order
-// sums). Each step takes two rate evaluations (predictor state and midpoint); the rates of the
-// end state are computed at the end of the step, so they also give the next step size and the
-// next predictor. The particle set is re-sorted by cell only at step ends (where nothing else
-// refers to old indices); at the midpoint the list is rebuilt in place when the skin requires
-// it. Boundary particles have their own list (BoundaryNeighbors), rebuilt with the fluid's,
+// sums). The Verlet step evaluates the rates once, at the end position with the predicted velocity
+// and density; the predictor-corrector twice, at the midpoint and at the end state. Either way
+// the last evaluation gives the next step size and the next step's start rates. The particle set
+// is re-sorted by cell only where the start rates (Verlet: at the step start) or nothing
+// (predictor-corrector: at the step end) refers to old indices; a rebuild elsewhere in the step
+// is made in place. Boundary particles have their own list (BoundaryNeighbors), rebuilt with the fluid's,
 // whose pairs belong to the fluid particle alone.
 #pragma once
 

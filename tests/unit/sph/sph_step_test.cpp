@@ -1,7 +1,7 @@
 // SphStep: conservation by the pair terms; boundary sampling; configuration checks.
 // References: antisymmetric central pair forces conserve linear and angular momentum exactly
-// (Monaghan 1992, section 2.4), so a free blob keeps both to round-off (1e-12 relative); the
-// predictor-corrector of a time-reversible-free scheme without dissipation (alpha = delta = 0)
+// (Monaghan 1992, section 2.4), so a free blob keeps both to round-off (1e-12 relative); with
+// either integrator (Verlet, predictor-corrector) without dissipation (alpha = delta = 0)
 // conserves energy to second order: halving dt divides the drift by about four (tolerance: a
 // ratio of at least 3).
 #include "cargodyn/sph/sph_step.hpp"
