@@ -25,28 +25,19 @@ void ParticleSet::reserve(std::size_t n) {
     inertia.reserve(n), material.reserve(n), id.reserve(n);
 }
 
-namespace {
-template <class T>
-void permute_field(std::vector<T>& field, std::span<const std::uint32_t> order) {
-    std::vector<T> out(field.size());
-    for (std::size_t i = 0; i < order.size(); ++i) out[i] = field[order[i]];
-    field.swap(out);
-}
-}  // namespace
-
 void permute(ParticleSet& s, std::span<const std::uint32_t> order) {
     // the field list: every member of ParticleSet appears here once (tested)
-    permute_field(s.x, order);
-    permute_field(s.v, order);
-    permute_field(s.omega, order);
-    permute_field(s.wall_history, order);
-    permute_field(s.force, order);
-    permute_field(s.torque, order);
-    permute_field(s.radius, order);
-    permute_field(s.mass, order);
-    permute_field(s.inertia, order);
-    permute_field(s.material, order);
-    permute_field(s.id, order);
+    permute_array(s.x, order);
+    permute_array(s.v, order);
+    permute_array(s.omega, order);
+    permute_array(s.wall_history, order);
+    permute_array(s.force, order);
+    permute_array(s.torque, order);
+    permute_array(s.radius, order);
+    permute_array(s.mass, order);
+    permute_array(s.inertia, order);
+    permute_array(s.material, order);
+    permute_array(s.id, order);
 }
 
 double total_mass(const ParticleSet& s) {

@@ -50,6 +50,14 @@ struct ParticleSet {
 /// Reorder every field so that new[i] = old[order[i]].
 void permute(ParticleSet& set, std::span<const std::uint32_t> order);
 
+/// Reorder one per-particle array kept beside a set the same way: new[i] = old[order[i]].
+template <class T>
+void permute_array(std::vector<T>& field, std::span<const std::uint32_t> order) {
+    std::vector<T> out(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) out[i] = field[order[i]];
+    field.swap(out);
+}
+
 /// Total mass [kg].
 double total_mass(const ParticleSet& set);
 /// Mass-weighted centre [m, tank frame].

@@ -72,14 +72,6 @@ void SphConfig::validate() const {
 
 namespace {
 
-/// new[i] = old[order[i]] for a per-particle array.
-template <class T>
-void reorder(std::vector<T>& v, std::span<const std::uint32_t> order) {
-    std::vector<T> out(order.size());
-    for (std::size_t i = 0; i < order.size(); ++i) out[i] = v[order[i]];
-    v.swap(out);
-}
-
 particles::NeighborGrid make_grid(const SphConfig& c, const geometry::TriangleMesh& mesh,
                                   double support) {
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
@@ -179,8 +171,8 @@ void SphStep::step_verlet(ParticleSet& set, FluidState& fluid, const FrameLoads&
         if (grid_.needs_rebuild(set.x)) {
             const auto order = grid_.cell_order(set.x);
             permute(set, fluid, order);
-            reorder(acc_, order);
-            reorder(drho_, order);
+            particles::permute_array(acc_, order);
+            particles::permute_array(drho_, order);
             grid_.build(set.x, set.radius);
             if (particles_wall_) boundary_list_.build(set.x);
         }
