@@ -205,9 +205,10 @@ void Manoeuvre::before_step(Truck& truck) {
                                           truck.parameters().brakes.ramp_time)
                     : standing ? m.parking_brake_torque : 0.0;
     // the tilt table's platform over the coming step: tilting after the level hold, up to the
-    // limit angle, held still while a wheel begins to lift; its angle at the step's middle
+    // limit angle, held still while a high-side wheel is lifting and after it has lifted; its
+    // angle at the step's middle
     if (standing) {
-        const bool tilting = t + 0.5 * dt > m.tilt_start_time && t >= hold_until_;
+        const bool tilting = t + 0.5 * dt > m.tilt_start_time && t >= hold_until_ && !lifting_;
         const double rate = tilting ? m.tilt_rate : 0.0;
         const double end = std::min(tilt_ + rate * dt, m.max_tilt_angle);
         controls_.road_tilt = 0.5 * (tilt_ + end);
@@ -285,19 +286,23 @@ void Manoeuvre::monitor_lift(const Truck& truck) {
             const Vec3 v = truck.velocity();
             const double lateral = std::hypot(v.x(), v.y()) * truck.cardan_rates().z();
             below_since_[i] = std::array<double, 3>{t, tilt, lateral};
-            // a high-side wheel begins to lift: hold the platform, once per wheel, to see
-            // whether the truck still stands at this angle
-            if (m.kind == ManoeuvreKind::tilt_table && i % 2 == 0 && !held_[i]) {
-                held_[i] = true;
-                hold_until_ = t + m.lift_hold;
-            }
         }
         if (!summary.lift_angle[i] && t - (*below_since_[i])[0] >= m.lift_time - 0.5 * truck.timestep()) {
             summary.lift_time[i] = (*below_since_[i])[0];
             summary.lift_angle[i] = (*below_since_[i])[1];
             summary.lift_lateral_acceleration[i] = (*below_since_[i])[2];
+            // a high-side wheel has lifted: hold the platform to see whether the truck still
+            // stands on the other wheels at this angle
+            if (m.kind == ManoeuvreKind::tilt_table && i % 2 == 0) hold_until_ = t + m.lift_hold;
         }
     }
+    // While a high-side wheel is below the threshold but not yet lifted the platform stands
+    // still, so the lift is decided at the angle where it began: a wheel that bounces off the
+    // platform (a sloshing or noisy cargo excites the wheel hop) stops the tilt for each bounce
+    // rather than letting it run on while the truck stands on three wheels.
+    lifting_ = false;
+    if (m.kind == ManoeuvreKind::tilt_table)
+        for (int i = 0; i < wheel_count; i += 2) lifting_ = lifting_ || (below_since_[i] && !summary.lift_angle[i]);
     if (m.kind == ManoeuvreKind::steady_state_circle) {
         // the first wheel that lifts, whichever: the dynamic rollover threshold
         for (int i = 0; i < wheel_count; ++i)

@@ -44,9 +44,10 @@ struct ManoeuvreConfig {
     double max_tilt_angle = 45.0 * std::numbers::pi / 180.0;  ///< the run stops here [rad]
     double lift_threshold = 1e-3;            ///< a wheel has lifted once F_z / F_z,static stays
     double lift_time = 0.5;                  ///< below this for this long [-, s]
-    /// The platform holds still this long when a high-side wheel begins to lift, so that the
-    /// angle where the truck can no longer stand does not depend on the tilt rate [s]
-    double lift_hold = 3.0;
+    /// The platform holds still while a high-side wheel is below the lift threshold, and this
+    /// long once it has lifted, so that the angle where the truck can no longer stand does not
+    /// depend on the tilt rate [s]
+    double lift_hold = 6.0;
     double parking_brake_torque = 20000.0;   ///< on every wheel while the truck stands [N m]
     double srt_threshold = 4.0;              ///< lateral acceleration asked at the threshold [m/s^2]
 
@@ -179,7 +180,7 @@ private:
     std::array<std::optional<std::array<double, 3>>, wheel_count> below_since_{};
     double tilt_ = 0.0;          ///< the tilt table's angle after the last step [rad]
     double hold_until_ = -1.0;   ///< the platform holds still until then [s]
-    std::array<bool, wheel_count> held_{};  ///< each wheel's lift has had its hold
+    bool lifting_ = false;       ///< a high-side wheel is below the lift threshold, not yet lifted
     double time_ = 0.0;          ///< the truck's time after the last step [s]
 };
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "cargodyn/cosim/coupler.hpp"
@@ -88,6 +89,8 @@ QuasiStaticLiquidSpec box_liquid(double fill) {
     return s;
 }
 
+double lift_deg(const std::optional<double>& angle) { return angle ? *angle / deg : 0.0; }
+
 double srt(const vehicle::ManoeuvreSummary& s) {
     EXPECT_TRUE(s.last_lift_angle.has_value()) << "no rollover up to the limit angle";
     return s.static_rollover_threshold;
@@ -135,8 +138,10 @@ TEST(RolloverLong, CircularTankSphLiquidActsAtTheAxis) {
         const std::string name = "tilt_cyl3_liquid_" + std::to_string(fill);
         const ParticleRun sph = run_scenario(name);
         const double axis = srt(run_rigid_on_axis(name, sph.mass));
-        record_measuredf("%d %% (%.0f kg): %.4f g against %.4f g on the axis (ratio %.4f)", fill,
-                         sph.mass, srt(sph.summary), axis, srt(sph.summary) / axis);
+        record_measuredf("%d %% (%.0f kg): %.4f g against %.4f g on the axis (ratio %.4f); lift of "
+                         "%s at %.2f deg, last at %.2f deg", fill, sph.mass, srt(sph.summary), axis,
+                         srt(sph.summary) / axis, sph.summary.first_lift_wheel.c_str(),
+                         lift_deg(sph.summary.first_lift_angle), lift_deg(sph.summary.last_lift_angle));
         EXPECT_NEAR(srt(sph.summary) / axis, 1.0, 0.01) << fill << " % fill";
     }
 }
@@ -153,8 +158,10 @@ TEST(RolloverLong, RectangularTankSphLiquidFollowsItsTiltedFreeSurface) {
         QuasiStaticLiquidCargo liquid(spec);
         const double quasi = srt(run_scenario_with(name, liquid));
         const double sph = srt(run.summary);
-        record_measuredf("%d %% (%.0f kg): SPH %.4f g, quasi-static %.4f g (ratio %.4f)", fill,
-                         run.mass, sph, quasi, sph / quasi);
+        record_measuredf("%d %% (%.0f kg): SPH %.4f g, quasi-static %.4f g (ratio %.4f); SPH lift of "
+                         "%s at %.2f deg, last at %.2f deg", fill, run.mass, sph, quasi, sph / quasi,
+                         run.summary.first_lift_wheel.c_str(), lift_deg(run.summary.first_lift_angle),
+                         lift_deg(run.summary.last_lift_angle));
         EXPECT_NEAR(sph / quasi, 1.0, 0.02) << fill << " % fill";
     }
 }

@@ -66,8 +66,9 @@ TEST(TiltTable, RigidTruckTipsWhereGravityPassesTheLowSideWheels) {
 // 1 %). The compliant truck: its rear axle lifts first and the platform holds still
 // (ManoeuvreConfig::lift_hold). Past the rear lift the roll-plane estimate has no equilibrium
 // (the frame's torsion, in series with the front suspension, cannot hold the rear half up), so
-// the truck rolls over, slowly since the stiffness falls only a little short, within a few
-// tenths of a degree. (At 1 deg/s it rolled over during the hold, 1.1 % lower than at 0.5.)
+// the truck rolls over, slowly since the stiffness falls only a little short: at 0.25 deg/s it
+// took more than 3 s, so a 3 s hold let the platform tilt on by 0.26 deg (1.1 %) before the
+// front wheel lifted; with the 6 s hold 1, 0.5 and 0.25 deg/s give 0.4925, 0.4924, 0.4923 g.
 TEST(TiltTable, ThresholdDoesNotDependOnTheTiltRate) {
     const TruckParameters truck = default_truck();
     const ManoeuvreSummary slow = run_tilt(truck, 0.5).summary;
