@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <utility>
 
 namespace cargodyn::cargo {
@@ -76,6 +77,11 @@ SettlingResult settle(LiquidCargo& cargo, const SettlingParams& params,
     const double scale = particles::total_mass(cargo.particles()) * cargo.gravity_world().norm() *
                          (box.max.z() - box.min.z());
 
+    // the centre of gravity at every sample of the last second, to see whether it still creeps
+    const double height = box.max.z() - box.min.z();
+    const auto samples_per_second = static_cast<std::size_t>(std::lround(1.0 / params.sample_interval));
+    std::deque<Vec3> centres{particles::centre_of_mass(cargo.particles())};
+
     SettlingResult result;
     double previous = particles::kinetic_energy(cargo.particles());
     const double start = cargo.time();
@@ -84,9 +90,14 @@ SettlingResult settle(LiquidCargo& cargo, const SettlingParams& params,
         const double energy = particles::kinetic_energy(cargo.particles());
         result.energy_rate = std::abs(energy - previous) / params.sample_interval / scale;
         previous = energy;
+        centres.push_back(particles::centre_of_mass(cargo.particles()));
+        if (centres.size() > samples_per_second + 1) centres.pop_front();
+        const bool a_second = centres.size() == samples_per_second + 1;
+        result.drift = a_second ? (centres.back() - centres.front()).norm() / height : 1.0;
         result.time = cargo.time() - start;
         if (on_sample) on_sample(result.time);
-        if (result.time >= params.min_time && result.energy_rate < params.energy_rate_threshold) {
+        if (result.time >= params.min_time && result.energy_rate < params.energy_rate_threshold &&
+            result.drift < params.drift_threshold) {
             result.converged = true;
             break;
         }

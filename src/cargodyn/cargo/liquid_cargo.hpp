@@ -68,12 +68,18 @@ private:
     bool primed_ = false;
 };
 
-/// Settle at rest under gravity with boosted damping until the kinetic energy stops changing,
-/// then reset the clock to zero; the next advance() without damping re-evaluates the rates
-/// undamped. The test is on single samples: it stops at the first sample after min_time whose
-/// normalised rate |dE/dt| / (m g H) is below the threshold. (The granular settle() is stricter:
-/// the rate must stay below it over a whole window and the energy itself be small, because a
-/// single sample passes at every maximum of a bed's kinetic energy.)
+/// Settle at rest under gravity with boosted damping until the liquid is at rest, then reset the
+/// clock to zero; the next advance() without damping re-evaluates the rates undamped. It stops
+/// at the first energy sample after min_time (and after a second) at which the normalised rate
+/// |dE_kin/dt| / (m g H) is below energy_rate_threshold and the centre of gravity has moved less
+/// than drift_threshold H over the last second. The drift matters because the lattice fill leaves
+/// gaps along curved walls (sites are kept dx/2 from the wall, the boundary layer lies dx/2
+/// behind it): a damped liquid creeps into them so slowly that its kinetic energy stays small,
+/// and released it falls into them at once (the half-full cylinder at dx = 0.1 m: 25 mm of its
+/// centre of gravity and 120 J within 3 s of a 3 s settle at 20 1/s; docs/models/sph.md, "Fill
+/// and settling"). (The granular settle() is stricter on the kinetic energy: the rate must stay
+/// below it over a whole window and the energy itself be small, because a single sample passes at
+/// every maximum of a bed's kinetic energy.)
 SettlingResult settle(LiquidCargo& cargo, const SettlingParams& params,
                       const std::function<void(double)>& on_sample = {});
 

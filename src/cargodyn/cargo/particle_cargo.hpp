@@ -76,6 +76,9 @@ struct SettlingParams {
     /// The rate must stay low this long [s]: a single sample passes at every maximum of the
     /// kinetic energy, when the bed is still moving.
     double window = 0.1;
+    /// A liquid's centre of gravity must have moved less than this times the tank's height over
+    /// the last second [1/s] (liquid settle() only).
+    double drift_threshold = 1e-4;
 };
 
 struct SettlingResult {
@@ -83,6 +86,7 @@ struct SettlingResult {
     bool converged = false;        ///< criterion met before max_time
     double kinetic_energy = 0.0;   ///< at the end [J]
     double energy_rate = 0.0;      ///< normalised |dE/dt| at the end [1/s]
+    double drift = 0.0;            ///< a liquid's: its centre's move over the last second / H [1/s]
 };
 
 /// Settle at rest under gravity with boosted damping until the kinetic energy stops changing,

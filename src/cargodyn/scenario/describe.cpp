@@ -188,10 +188,12 @@ std::string describe(const Scenario& s) {
         out += fmt::format("tank      {}\n", tank_text(s.tank));
         out += fmt::format("cargo     {}\n", cargo_text(s));
         out += fmt::format(
-            "settling  {} s to {} s, damping boost {} 1/s, energy rate threshold {} "
-            "1/s\n",
+            "settling  {} s to {} s, damping boost {} 1/s, energy rate threshold {} 1/s{}\n",
             s.settling.min_time, s.settling.max_time, s.settling.damping_boost,
-            s.settling.energy_rate_threshold);
+            s.settling.energy_rate_threshold,
+            s.cargo.settles_as == CargoModelKind::liquid
+                ? fmt::format(", drift threshold {} 1/s", s.settling.drift_threshold)
+                : std::string());
     } else {
         out += "cargo     none in the scenario: the load is part of the vehicle model\n";
     }

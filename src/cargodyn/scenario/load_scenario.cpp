@@ -319,14 +319,15 @@ CargoConfig read_cargo(TableReader r, const TankConfig& tank) {
     return cargo;
 }
 
-SettlingConfig read_settling(TableReader r) {
-    SettlingConfig s;
+SettlingConfig read_settling(TableReader r, CargoModelKind settles_as) {
+    SettlingConfig s = default_settling(settles_as);
     s.damping_boost = r.number("damping_boost", s.damping_boost, Range::non_negative("1/s"));
     s.energy_rate_threshold =
         r.number("energy_rate_threshold", s.energy_rate_threshold, Range::positive("1/s"));
     s.max_time = r.number("max_time", s.max_time, Range::positive("s"));
     s.min_time =
         r.number("min_time", std::min(s.min_time, s.max_time), Range::closed(0.0, s.max_time, "s"));
+    s.drift_threshold = r.number("drift_threshold", s.drift_threshold, Range::positive("1/s"));
     r.finish();
     return s;
 }
@@ -418,11 +419,12 @@ Scenario load_scenario(const toml::table& root, const std::filesystem::path& fil
                            "'fill_fraction' or 'mass', and [cargo.granular] or [cargo.liquid]"),
             s.tank);
     }
+    if (s.has_cargo) s.settling = default_settling(s.cargo.settles_as);
     if (auto t = top.table("settling")) {
         if (!s.has_cargo)
             top.fail("settling", "no [settling] in a run without [tank] and [cargo]",
                      "a [settling] table");
-        s.settling = read_settling(*t);
+        s.settling = read_settling(*t, s.cargo.settles_as);
     }
     if (auto t = top.table("output")) s.output = read_output(*t);
 

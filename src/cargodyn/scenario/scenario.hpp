@@ -144,9 +144,26 @@ struct SettlingConfig {
     double energy_rate_threshold = 1e-3;  ///< stop when |dE_kin/dt| / (m g L) below this [1/s]
     double max_time = 5.0;             ///< [s]
     double min_time = 0.2;             ///< [s]
+    /// a liquid is settled once its centre of gravity has moved less than this times the tank's
+    /// height over the last second [1/s]
+    double drift_threshold = 1e-4;
 
     bool operator==(const SettlingConfig&) const = default;
 };
+
+/// The settling a cargo gets where [settling] does not say: a granular bed is damped at 20 1/s
+/// for 0.2 to 5 s; a liquid at 0.5 1/s for 2 to 20 s, since at 20 1/s it creeps into the gaps
+/// the lattice fill leaves along curved walls too slowly to get there in seconds, and falls into
+/// them once released (docs/models/sph.md, "Fill and settling").
+inline SettlingConfig default_settling(CargoModelKind settles_as) {
+    SettlingConfig s;
+    if (settles_as == CargoModelKind::liquid) {
+        s.damping_boost = 0.5;
+        s.min_time = 2.0;
+        s.max_time = 20.0;
+    }
+    return s;
+}
 
 enum class MotionKind { rest, constant_acceleration, sine, roll_sine, table };
 

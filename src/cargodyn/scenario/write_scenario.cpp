@@ -209,6 +209,7 @@ void write_settling(TomlText& t, const SettlingConfig& s) {
     t.key("energy_rate_threshold", s.energy_rate_threshold);
     t.key("max_time", s.max_time);
     t.key("min_time", s.min_time);
+    t.key("drift_threshold", s.drift_threshold);
 }
 
 void write_motion(TomlText& t, const MotionConfig& m) {

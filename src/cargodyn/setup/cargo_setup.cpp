@@ -131,6 +131,7 @@ cargo::SettlingParams make_settling(const scenario::SettlingConfig& s) {
     p.energy_rate_threshold = s.energy_rate_threshold;
     p.max_time = s.max_time;
     p.min_time = s.min_time;
+    p.drift_threshold = s.drift_threshold;
     return p;
 }
 
@@ -181,9 +182,12 @@ std::string fingerprint(const Scenario& s) {
     const std::string tank = fmt::format(
         "tank shape={} l={} w={} h={} r={} n={} baffle={} seg={} mesh={:016x}", static_cast<int>(t.shape),
         t.length, t.width, t.height, t.radius, t.compartments, t.baffle_thickness, t.segments, tank_hash(s));
+    // v3 of the liquid's settling: it also waits for its centre of gravity to stop moving
+    const bool liquid = s.cargo.settles_as == scenario::CargoModelKind::liquid;
     const std::string settling =
-        fmt::format("settling v2 c={} thr={} tmax={} tmin={}", s.settling.damping_boost,
-                    s.settling.energy_rate_threshold, s.settling.max_time, s.settling.min_time);
+        fmt::format("settling v{} c={} thr={} tmax={} tmin={}{}", liquid ? 3 : 2, s.settling.damping_boost,
+                    s.settling.energy_rate_threshold, s.settling.max_time, s.settling.min_time,
+                    liquid ? fmt::format(" drift={}", s.settling.drift_threshold) : std::string());
     if (s.cargo.settles_as == scenario::CargoModelKind::liquid) {
         const auto& l = s.cargo.liquid;
         return fmt::format(
@@ -251,8 +255,11 @@ void finish_settling(const std::filesystem::path& cache, Write&& write, const ca
     if (!settling.converged && !quiet)
         fmt::print(stderr,
                    "cargodyn: warning: settling reached max_time = {} s before the kinetic "
-                   "energy rate fell below {} (now {:.3g}); the state is used as it is\n",
-                   params.max_time, params.energy_rate_threshold, settling.energy_rate);
+                   "energy rate fell below {} (now {:.3g}){}; the state is used as it is\n",
+                   params.max_time, params.energy_rate_threshold, settling.energy_rate,
+                   settling.drift > 0.0 ? fmt::format(" and the drift below {} (now {:.3g})",
+                                                      params.drift_threshold, settling.drift)
+                                        : std::string());
 }
 
 /// The liquid counterpart of make_settled_cargo: checkpoint, cache, or fill and settle.
